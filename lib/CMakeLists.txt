@@ -1,0 +1,7 @@
+# One static library per concept; each names only the folders it depends on.
+# Order follows the dependency graph: geom <- param <- protocol <- net <- agent.
+add_subdirectory(geom)
+add_subdirectory(param)
+add_subdirectory(protocol)
+add_subdirectory(net)
+add_subdirectory(agent)
