@@ -1,5 +1,6 @@
 # One static library per concept; each names only the folders it depends on.
-# Order follows the dependency graph: geom <- param <- protocol <- net <- agent.
+# Order follows the dependency graph: debug, geom <- param <- protocol <- net <- world <- agent.
+add_subdirectory(debug)
 add_subdirectory(geom)
 add_subdirectory(param)
 add_subdirectory(protocol)

@@ -1,0 +1,214 @@
+#include "agent/player_agent.h"
+
+#include <iostream>
+
+#include "protocol/command.h"
+#include "protocol/parser.h"
+
+namespace ss2d {
+
+namespace {
+
+template <class... F>
+struct Overloaded : F... {
+    using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+// With synch_see (always on from protocol 18) a see comes every 1, 2 or 3 cycles.
+int synchSeeInterval(ViewWidth w) {
+    switch (w) {
+        case ViewWidth::Narrow:
+            return 1;
+        case ViewWidth::Normal:
+            return 2;
+        case ViewWidth::Wide:
+            return 3;
+    }
+    return 1;
+}
+
+}  // namespace
+
+PlayerAgent::PlayerAgent(PlayerConfig config)
+    : config_(std::move(config)), session_("sample_player", [this] { return game_.time.cycle; }) {}
+
+PlayerAgent::~PlayerAgent() = default;
+
+int PlayerAgent::run() {
+    std::string error;
+    const std::string stem = config_.team_name + "-" + std::to_string(config_.unum);
+    if (!session_.open(config_, stem, &error)) {
+        std::cerr << "sample_player: " << error << '\n';
+        return 1;
+    }
+    const volatile int* stop = installStopHandler();
+
+    const std::string hello = config_.reconnect
+                                  ? command::reconnect(config_.team_name, config_.unum)
+                                  : command::init(config_.team_name, config_.client_version,
+                                                  config_.goalie);
+    if (!session_.greet(hello, config_.server_wait_seconds,
+                        [this](const std::string& text) { return handle(text) && game_.unum > 0; },
+                        stop)) {
+        return 1;
+    }
+    session_.nameLog(config_.team_name + "-" + std::to_string(game_.unum));
+    if (config_.debug &&
+        !debug_log_.open(config_.log_dir, config_.team_name, game_.unum, config_.debug_levels,
+                         &error)) {
+        std::cerr << "sample_player: " << error << '\n';
+    }
+    onInit();
+
+    int exit_code = 0;
+    double silent_ms = 0.0;
+    while (!*stop && !game_.game_over) {
+        const int wait = waiting_for_see_ ? std::min(config_.see_wait_ms, kMaxWaitMs) : kMaxWaitMs;
+        Incoming in = session_.receive(wait);
+        if (in.kind == Incoming::Kind::Closed) {
+            if (!session_.replaying()) {
+                std::cerr << "sample_player: connection lost: " << in.text << '\n';
+                exit_code = 3;
+            }
+            break;
+        }
+        if (in.kind == Incoming::Kind::Timeout) {
+            silent_ms += wait;
+            if (waiting_for_see_) {
+                // The see we hoped for did not come in time: decide on what we have.
+                waiting_for_see_ = false;
+                act();
+            }
+            if (silent_ms >= config_.server_wait_seconds * 1000.0) {
+                std::cerr << "sample_player " << game_.unum << ": server silent for "
+                          << config_.server_wait_seconds << " s, leaving\n";
+                exit_code = 3;
+                break;
+            }
+            continue;
+        }
+        silent_ms = 0.0;
+        handle(in.text);
+    }
+
+    session_.send(command::bye());  // replay checks it like any other send
+    debug_log_.flush();
+    if (const int replay_code = session_.finish(); replay_code != 0) exit_code = replay_code;
+    if (health_.parse_failures > 0 || health_.server_errors > 0) {
+        std::cerr << "sample_player " << game_.unum << ": " << health_.parse_failures
+                  << " unparsable messages, " << health_.server_errors << " server errors\n";
+    }
+    return exit_code;
+}
+
+void PlayerAgent::reportParseFailure(const std::string& text, const std::string& reason) {
+    ++health_.parse_failures;
+    // Once per kind of failure: a broken stream must not flood the log.
+    if (!session_.firstTime(std::string(messageKeyword(text)) + ": " + reason)) return;
+    const std::string excerpt = text.substr(0, 120);
+    std::cerr << "sample_player " << game_.unum << ": skipped a message the parser rejects ("
+              << reason << "): " << excerpt << (text.size() > 120 ? "..." : "") << '\n';
+    debug_log_.text(DebugLog::kSystem, "parse failure (" + reason + "): " + excerpt);
+}
+
+bool PlayerAgent::handle(const std::string& text) {
+    auto parsed = parsePlayerMessage(text);
+    if (!parsed.ok()) {
+        reportParseFailure(text, parsed.error.reason);
+        return false;
+    }
+    updateGameState(*parsed.value);
+    onMessage(*parsed.value);
+    if (game_.unum <= 0) return true;  // not accepted yet: nothing to decide
+
+    if (synchMode()) {
+        if (std::holds_alternative<ThinkMessage>(*parsed.value)) act();
+        return true;
+    }
+    if (const auto* body = std::get_if<SenseBodyMessage>(&*parsed.value)) {
+        view_width_ = body->view_width;
+        waiting_for_see_ = seeDueThisCycle() && config_.see_wait_ms > 0;
+        if (!waiting_for_see_) act();
+    } else if (const auto* see = std::get_if<SeeMessage>(&*parsed.value)) {
+        if (waiting_for_see_ && see->time == last_sense_cycle_) {
+            waiting_for_see_ = false;
+            act();
+        }
+    }
+    return true;
+}
+
+bool PlayerAgent::seeDueThisCycle() const {
+    if (last_see_cycle_ < 0) return true;
+    if (last_see_cycle_ == last_sense_cycle_) return false;  // already here
+    return last_sense_cycle_ - last_see_cycle_ >= synchSeeInterval(view_width_);
+}
+
+void PlayerAgent::updateGameState(const PlayerMessage& message) {
+    std::visit(
+        Overloaded{
+            [&](const InitMessage& m) {
+                game_.side = m.side;
+                game_.unum = m.unum;
+                if (m.mode) game_.mode = *m.mode;
+            },
+            [&](const ReconnectMessage& m) {
+                game_.side = m.side;
+                game_.unum = config_.unum;
+                if (m.mode) game_.mode = *m.mode;
+            },
+            [&](const ServerParamMessage& m) {
+                for (const auto& name : game_.server_param.apply(m.values)) {
+                    if (session_.firstTime("server_param " + name)) {
+                        debug_log_.text(DebugLog::kSystem, "unknown server_param " + name);
+                    }
+                }
+            },
+            [&](const PlayerParamMessage& m) { game_.player_param.apply(m.values); },
+            [&](const PlayerTypeMessage& m) { game_.applyPlayerType(m); },
+            [&](const SenseBodyMessage& m) {
+                game_.advanceClock(m.time);
+                last_sense_cycle_ = m.time;
+                debug_log_.setTime(game_.time);
+            },
+            [&](const SeeMessage& m) { last_see_cycle_ = m.time; },
+            [&](const HearMessage& m) {
+                if (m.source == HearSource::Referee) {
+                    game_.applyReferee(m.event, m.play_mode, m.event_side, m.event_number);
+                }
+            },
+            [&](const ScoreMessage& m) {
+                game_.our_score = m.our;
+                game_.their_score = m.opp;
+            },
+            [&](const ErrorMessage& m) {
+                ++health_.server_errors;
+                if (session_.firstTime("error " + m.text)) {
+                    std::cerr << "sample_player " << game_.unum << ": server error: " << m.text
+                              << '\n';
+                }
+                debug_log_.text(DebugLog::kSystem, "server error: " + m.text);
+            },
+            [&](const WarningMessage& m) {
+                ++health_.server_warnings;
+                debug_log_.text(DebugLog::kSystem, "server warning: " + m.text);
+            },
+            [&](const auto&) {},
+        },
+        message);
+}
+
+void PlayerAgent::act() {
+    // Real time: one decision per cycle, but every step while the clock is stopped.
+    if (!synchMode() && decided_cycle_ == game_.time.cycle && game_.time.stopped == 0) return;
+    decided_cycle_ = game_.time.cycle;
+    ++health_.decisions;
+    CommandBuffer commands;
+    decide(commands);
+    session_.send(commands.compose());
+    if (synchMode()) session_.send(command::done());
+}
+
+}  // namespace ss2d

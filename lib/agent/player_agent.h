@@ -1,0 +1,77 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "agent/command_buffer.h"
+#include "agent/game_state.h"
+#include "agent/options.h"
+#include "agent/session.h"
+#include "debug/debug_log.h"
+#include "protocol/messages.h"
+
+namespace ss2d {
+
+// Counts of what went wrong, for the log and the exit report.
+struct AgentHealth {
+    int parse_failures = 0;
+    int server_errors = 0;
+    int server_warnings = 0;
+    int decisions = 0;
+};
+
+// The player's main loop. It owns the transport (live UDP, recording, or offline replay),
+// parses every message, keeps the GameState, and calls decide() once per cycle:
+//  - synch mode: on (think), then sends the commands and (done);
+//  - real-time mode: on sense_body, or when the cycle's see arrives if one is due (synch_see
+//    timing, v18+), or after --see-wait-ms at most, so the commands leave early in the cycle.
+// Subclasses (the team, in src/) see every parsed message through onMessage() and decide.
+class PlayerAgent {
+public:
+    explicit PlayerAgent(PlayerConfig config);
+    virtual ~PlayerAgent();
+    PlayerAgent(const PlayerAgent&) = delete;
+    PlayerAgent& operator=(const PlayerAgent&) = delete;
+
+    // Connects (or opens the replay), plays until the game ends or the server goes silent.
+    // Returns the process exit code: 0 normal end, 1 setup error, 3 server lost,
+    // 4 replay diverged from the recording.
+    int run();
+
+    const AgentHealth& health() const { return health_; }
+
+protected:
+    // Called for every parsed message after the agent's own bookkeeping.
+    virtual void onMessage(const PlayerMessage& message) { (void)message; }
+    // Called once the server has accepted us (side and unum known).
+    virtual void onInit() {}
+    // One decision per cycle.
+    virtual void decide(CommandBuffer& commands) = 0;
+
+    const PlayerConfig& config() const { return config_; }
+    const GameState& game() const { return game_; }
+    DebugLog& debugLog() { return debug_log_; }
+    bool synchMode() const { return game_.server_param.synch_mode; }
+
+private:
+    bool handle(const std::string& text);
+    void updateGameState(const PlayerMessage& message);
+    void act();
+    bool seeDueThisCycle() const;
+    void reportParseFailure(const std::string& text, const std::string& reason);
+
+    PlayerConfig config_;
+    GameState game_;
+    AgentHealth health_;
+    DebugLog debug_log_;
+    Session session_;
+
+    // Real-time decision timing.
+    int last_sense_cycle_ = -1;
+    int last_see_cycle_ = -1;
+    int decided_cycle_ = -1;
+    bool waiting_for_see_ = false;
+    ViewWidth view_width_ = ViewWidth::Normal;
+};
+
+}  // namespace ss2d
