@@ -100,12 +100,7 @@ void SamplePlayer::goTo(const Vector2D& target, double tolerance, double power,
 bool SamplePlayer::kickTowardGoal(CommandBuffer& commands) {
     const double kickable = game().player_types.get(0)->kickableArea(game().server_param);
     if (world_.ballAge() > 2 || world_.ballDist() > kickable) return false;
-    // Whoever restarts play must not touch the ball again before another player does
-    // (free_kick_fault): after a set-play kick, stay off it until it has gone.
-    if (set_play_kick_cycle_ >= 0) {
-        if (world_.ballDist() < 5.0 && game().time.cycle - set_play_kick_cycle_ < 50) return false;
-        set_play_kick_cycle_ = -1;
-    }
+    if (restartLock()) return false;
     if (game().mode != PlayMode::PlayOn) set_play_kick_cycle_ = game().time.cycle;
     const Vector2D goal = toGlobal({52.5, 0.0});
     const Vector2D from = world_.ballPos();
@@ -115,6 +110,20 @@ bool SamplePlayer::kickTowardGoal(CommandBuffer& commands) {
     const double dir = ((target - from).th() - AngleDeg(world_.bodyDir())).degree();
     const double power = dist_goal < 25.0 ? 100.0 : 60.0;
     commands.setBody(command::kick(power, dir));
+    return true;
+}
+
+bool SamplePlayer::restartLock() {
+    // Whoever restarts play must not touch the ball again before another player has
+    // (free_kick_fault). Someone else nearer the ball, or a new set play, lifts the lock.
+    if (set_play_kick_cycle_ < 0) return false;
+    const bool someone_nearer = world_.teammatesCloserToBall() > 0 ||
+                                world_.nearestOpponentToBall() + 0.5 < world_.ballDist();
+    const bool new_restart = game().mode != PlayMode::PlayOn && world_.ballDist() > 3.0;
+    if (someone_nearer || new_restart || game().time.cycle - set_play_kick_cycle_ > 100) {
+        set_play_kick_cycle_ = -1;
+        return false;
+    }
     return true;
 }
 
@@ -195,7 +204,7 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
     if (kickTowardGoal(commands)) return;
 
     const Vector2D ball = world_.ballPos();
-    const bool chaser = world_.teammatesCloserToBall() == 0;
+    const bool chaser = world_.teammatesCloserToBall() == 0 && !restartLock();
     if (theirSetPlay()) {
         // Keep the required distance at their set play.
         Vector2D home = toGlobal(homePosition());

@@ -30,6 +30,7 @@ private:
     void faceBall(CommandBuffer& commands);
     void turn(double angle, CommandBuffer& commands);
     bool ourSetPlay() const;
+    bool restartLock();
     bool theirSetPlay() const;
 
     SimpleWorld world_;

@@ -1,0 +1,7 @@
+# Parser throughput over recorded fixtures (tests/data/*.log), falling back to
+# the protocol samples and then to a built-in set.
+add_executable(bench_parser bench_parser.cpp)
+target_link_libraries(bench_parser PRIVATE ss2d_protocol benchmark::benchmark)
+target_compile_definitions(bench_parser PRIVATE
+  SS2D_TEST_DATA_DIR="${SS2D_TEST_DATA_DIR}"
+  SS2D_PROTOCOL_SAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../protocol/data")
