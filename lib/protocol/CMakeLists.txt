@@ -7,5 +7,6 @@ add_library(ss2d_protocol STATIC
   offline_log.cpp
   parser.cpp
   sexp.cpp
+  player_command.cpp
 )
 target_include_directories(ss2d_protocol PUBLIC ${PROJECT_SOURCE_DIR}/lib)
