@@ -3,6 +3,8 @@
 add_subdirectory(debug)
 add_subdirectory(geom)
 add_subdirectory(param)
+add_subdirectory(physics)
 add_subdirectory(protocol)
 add_subdirectory(net)
+add_subdirectory(world)
 add_subdirectory(agent)

@@ -1,2 +1,3 @@
 add_subdirectory(player)
 add_subdirectory(coach)
+add_subdirectory(tools)

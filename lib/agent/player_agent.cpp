@@ -4,6 +4,7 @@
 
 #include "protocol/command.h"
 #include "protocol/parser.h"
+#include "protocol/player_command.h"
 
 namespace ss2d {
 
@@ -32,7 +33,11 @@ int synchSeeInterval(ViewWidth w) {
 }  // namespace
 
 PlayerAgent::PlayerAgent(PlayerConfig config)
-    : config_(std::move(config)), session_("sample_player", [this] { return game_.time.cycle; }) {}
+    : config_(std::move(config)),
+      game_(world_.game()),
+      session_("sample_player", [this] { return game_.time.cycle; }) {
+    world_.configure(config_.team_name, config_.goalie, config_.use_fullstate);
+}
 
 PlayerAgent::~PlayerAgent() = default;
 
@@ -147,42 +152,22 @@ bool PlayerAgent::seeDueThisCycle() const {
 }
 
 void PlayerAgent::updateGameState(const PlayerMessage& message) {
+    world_.handle(message);
     std::visit(
         Overloaded{
-            [&](const InitMessage& m) {
-                game_.side = m.side;
-                game_.unum = m.unum;
-                if (m.mode) game_.mode = *m.mode;
-            },
-            [&](const ReconnectMessage& m) {
-                game_.side = m.side;
-                game_.unum = config_.unum;
-                if (m.mode) game_.mode = *m.mode;
-            },
             [&](const ServerParamMessage& m) {
-                for (const auto& name : game_.server_param.apply(m.values)) {
+                ServerParam probe;
+                for (const auto& name : probe.apply(m.values)) {
                     if (session_.firstTime("server_param " + name)) {
                         debug_log_.text(DebugLog::kSystem, "unknown server_param " + name);
                     }
                 }
             },
-            [&](const PlayerParamMessage& m) { game_.player_param.apply(m.values); },
-            [&](const PlayerTypeMessage& m) { game_.applyPlayerType(m); },
             [&](const SenseBodyMessage& m) {
-                game_.advanceClock(m.time);
                 last_sense_cycle_ = m.time;
                 debug_log_.setTime(game_.time);
             },
             [&](const SeeMessage& m) { last_see_cycle_ = m.time; },
-            [&](const HearMessage& m) {
-                if (m.source == HearSource::Referee) {
-                    game_.applyReferee(m.event, m.play_mode, m.event_side, m.event_number);
-                }
-            },
-            [&](const ScoreMessage& m) {
-                game_.our_score = m.our;
-                game_.their_score = m.opp;
-            },
             [&](const ErrorMessage& m) {
                 ++health_.server_errors;
                 if (session_.firstTime("error " + m.text)) {
@@ -207,7 +192,9 @@ void PlayerAgent::act() {
     ++health_.decisions;
     CommandBuffer commands;
     decide(commands);
-    session_.send(commands.compose());
+    const std::string datagram = commands.compose();
+    world_.onCommandsSent(parsePlayerCommands(datagram));
+    session_.send(datagram);
     if (synchMode()) session_.send(command::done());
 }
 

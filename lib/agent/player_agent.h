@@ -4,7 +4,8 @@
 #include <string>
 
 #include "agent/command_buffer.h"
-#include "agent/game_state.h"
+#include "world/game_state.h"
+#include "world/world_model.h"
 #include "agent/options.h"
 #include "agent/session.h"
 #include "debug/debug_log.h"
@@ -49,9 +50,10 @@ protected:
     virtual void decide(CommandBuffer& commands) = 0;
 
     const PlayerConfig& config() const { return config_; }
-    const GameState& game() const { return game_; }
+    const GameState& game() const { return world_.game(); }
+    const WorldModel& world() const { return world_; }
     DebugLog& debugLog() { return debug_log_; }
-    bool synchMode() const { return game_.server_param.synch_mode; }
+    bool synchMode() const { return world_.game().server_param.synch_mode; }
 
 private:
     bool handle(const std::string& text);
@@ -61,7 +63,8 @@ private:
     void reportParseFailure(const std::string& text, const std::string& reason);
 
     PlayerConfig config_;
-    GameState game_;
+    WorldModel world_;
+    GameState& game_;  // world_.game()
     AgentHealth health_;
     DebugLog debug_log_;
     Session session_;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "debug/game_time.h"
 #include "param/player_param.h"
@@ -13,6 +14,7 @@ namespace ss2d {
 // What the agent loop itself knows of the game, independent of any world model: who we are,
 // the clock, the play mode, the score and the parameters the server announced.
 struct GameState {
+    std::string team_name;  // ours, to tell teammates from opponents in a see
     Side side = Side::Neutral;
     int unum = 0;  // 0 for the coach
     PlayMode mode = PlayMode::BeforeKickOff;

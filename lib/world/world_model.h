@@ -1,0 +1,162 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "geom/vector2d.h"
+#include "protocol/messages.h"
+#include "protocol/player_command.h"
+#include "world/ball_filter.h"
+#include "world/game_state.h"
+#include "world/self_localizer.h"
+
+namespace ss2d {
+
+// Every position, velocity and direction here is in OUR TEAM'S FRAME: we attack toward +x,
+// whichever side the server put us on (for the right team the server's frame is turned by
+// 180 degrees). Counts are cycles since the quantity was last observed (0 = this cycle).
+
+struct SelfState {
+    Side side = Side::Neutral;
+    int unum = 0;
+    bool goalie = false;
+    int type = 0;
+    Vector2D pos{0.0, 0.0};
+    Vector2D vel{0.0, 0.0};
+    double body = 0.0;  // global body direction
+    double neck = 0.0;  // relative to the body
+    double head() const;
+    int pos_count = 1000;
+    double pos_error = 1e3;   // bound from the localisation's particle spread
+    double body_error = 180.0;
+    double stamina = 8000.0, effort = 1.0, recovery = 1.0, capacity = 130600.0;
+    double speed = 0.0;
+    ViewWidth view_width = ViewWidth::Normal;
+    ViewQuality view_quality = ViewQuality::High;
+    ArmState arm;
+    int tackle_expires = 0;
+    int catch_ban = 0;  // cycles until a catch is possible again (catch_ban_cycle)
+    Card card = Card::None;
+    bool collision_ball = false, collision_player = false, collision_post = false;
+    int foul_charged = 0;
+    Side focus_side = Side::Neutral;
+    int focus_unum = 0;
+};
+
+struct BallState {
+    Vector2D pos{0.0, 0.0};
+    Vector2D vel{0.0, 0.0};
+    int pos_count = 1000;
+    int vel_count = 1000;
+    int seen_count = 1000;  // cycles since the ball was last in a see message
+    double dist_from_self = 1e3;
+    bool known() const { return pos_count < 1000; }
+};
+
+struct PlayerState {
+    Side side = Side::Neutral;  // Neutral: team unknown
+    int unum = 0;               // 0: unknown
+    bool goalie = false;
+    int type = -1;              // -1: unknown
+    Vector2D pos{0.0, 0.0};
+    Vector2D vel{0.0, 0.0};
+    std::optional<double> body;  // global
+    std::optional<double> neck;  // relative to body
+    std::optional<double> point_dir;
+    bool tackling = false, kicking = false;
+    Card card = Card::None;
+    int pos_count = 0, vel_count = 1000, body_count = 1000;
+    int unum_count = 1000;  // cycles since the number was last seen with the player
+    double pos_var = 1.0;
+    double dist_from_self = 1e3;
+    double dist_from_ball = 1e3;
+};
+
+// The player's picture of the game, built from the server's sensor messages and from the
+// commands it sent (which say how self and ball will move). It knows the timing quirks: see
+// before or after sense_body, cycles without a see, view widths changing, lost commands (the
+// sense_body counters tell whether a command was executed).
+class WorldModel {
+public:
+    WorldModel();
+
+    GameState& game() { return game_; }
+    const GameState& game() const { return game_; }
+
+    // Who we are before the server says more: our team name and whether we are the goalie;
+    // `trust_fullstate` takes fullstate messages as the truth when the server sends them.
+    void configure(const std::string& team_name, bool goalie, bool trust_fullstate);
+    // Who we are, once the server told us.
+    void setSelf(Side side, int unum, bool goalie);
+
+    // Every message the server sends goes here: the game state (init, parameters, types,
+    // clock, referee, score) and the world (sensors) are updated from it.
+    void handle(const PlayerMessage& message);
+
+    // Sensor messages. onSenseBody starts a new cycle (or a stopped-clock step).
+    void onSenseBody(const SenseBodyMessage& m);
+    void onSee(const SeeMessage& m);
+    void onHear(const HearMessage& m);
+    void onFullState(const FullStateMessage& m);
+    void onChangePlayerType(const ChangePlayerTypeMessage& m);
+    // The commands sent this cycle, read back from the datagram.
+    void onCommandsSent(const std::vector<PlayerCommand>& commands);
+
+    const SelfState& self() const { return self_; }
+    const BallState& ball() const { return ball_; }
+    const std::vector<PlayerState>& players() const { return players_; }
+    std::vector<const PlayerState*> teammates() const;
+    std::vector<const PlayerState*> opponents() const;
+
+    // Offside line (x of the second-last opponent or the ball, at least 0) and our defence
+    // line (x of our second-last player or the ball, at most 0), team frame.
+    double offsideLineX() const { return offside_line_x_; }
+    double ourDefenceLineX() const { return our_defence_line_x_; }
+
+    bool selfKickable() const;
+    bool selfCatchable() const;
+    bool selfTackleable() const;
+    bool kickableBy(const PlayerState& p) const;
+
+    // Hook for team communication: decoded messages land here (format comes later).
+    void onTeammateSaid(int unum, double dir, std::string_view text);
+
+    // Team frame <-> server frame.
+    Vector2D toTeamFrame(const Vector2D& global) const;
+    double toTeamFrameDir(double global_deg) const;
+
+private:
+    void updateSelfFromSight(const SeeMessage& m);
+    void updateBallFromSight(const SeeMessage& m);
+    void updatePlayersFromSight(const SeeMessage& m);
+    void removeGhosts(const SeeMessage& m);
+    void updateLines();
+    const PlayerType& selfType() const;
+    bool inViewCone(const Vector2D& p, double margin_deg) const;
+
+    GameState game_;
+    SelfState self_;
+    BallState ball_;
+    std::vector<PlayerState> players_;
+    SelfLocalizer localizer_;
+    BallFilter ball_filter_;
+
+    // What we commanded last cycle, to predict this one.
+    std::optional<DashCommand> last_dash_;
+    std::optional<TurnCommand> last_turn_;
+    std::optional<KickCommand> last_kick_;
+    std::optional<MoveCommand> last_move_;
+    std::optional<TackleCommand> last_tackle_;
+    std::optional<CatchCommand> last_catch_;
+    std::optional<TurnNeckCommand> last_turn_neck_;
+    int last_turn_neck_count_ = 0;
+    int last_counts_[4] = {0, 0, 0, 0};  // kick dash turn move, from the previous sense_body
+    int last_sense_time_ = -1;
+    bool trust_fullstate_ = false;
+    int last_see_time_ = -1;
+    double offside_line_x_ = 0.0;
+    double our_defence_line_x_ = 0.0;
+};
+
+}  // namespace ss2d
