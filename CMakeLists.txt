@@ -30,6 +30,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
 
+# Where the recorded fixtures are unpacked (tests/CMakeLists.txt); tools default to it.
+set(SS2D_FIXTURE_DIR ${CMAKE_BINARY_DIR}/tests/data)
+
 add_subdirectory(lib)
 add_subdirectory(src)
 

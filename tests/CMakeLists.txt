@@ -1,7 +1,19 @@
 include(GoogleTest)
 
-# Recorded sessions (fixtures) live in tests/data.
-set(SS2D_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# Recorded sessions (fixtures) are committed compressed in tests/data/*.tar.xz (xz shares the
+# fullstate that teammates' logs repeat) and unpacked here at configure time.
+set(SS2D_TEST_DATA_DIR ${SS2D_FIXTURE_DIR})
+file(GLOB SS2D_FIXTURE_ARCHIVES ${CMAKE_CURRENT_SOURCE_DIR}/data/*.tar.xz)
+file(GLOB SS2D_FIXTURE_PLAIN ${CMAKE_CURRENT_SOURCE_DIR}/data/*.ocl)
+file(REMOVE_RECURSE ${SS2D_TEST_DATA_DIR})
+file(MAKE_DIRECTORY ${SS2D_TEST_DATA_DIR})
+foreach(archive ${SS2D_FIXTURE_ARCHIVES})
+  file(ARCHIVE_EXTRACT INPUT ${archive} DESTINATION ${SS2D_TEST_DATA_DIR})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${archive})
+endforeach()
+if(SS2D_FIXTURE_PLAIN)
+  file(COPY ${SS2D_FIXTURE_PLAIN} DESTINATION ${SS2D_TEST_DATA_DIR})
+endif()
 
 # ss2d_add_test(NAME SOURCES... LIBS libs...): one gtest binary, registered with ctest.
 function(ss2d_add_test name)
@@ -16,8 +28,10 @@ endfunction()
 
 add_subdirectory(geom)
 add_subdirectory(param)
+add_subdirectory(physics)
 add_subdirectory(protocol)
 add_subdirectory(agent)
+add_subdirectory(world)
 add_subdirectory(integration)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/CMakeLists.txt)
   add_subdirectory(scripts)

@@ -76,7 +76,7 @@ double KickModel::noiseMax(double power, const Vector2D& player_pos, AngleDeg bo
     return noiseMax(power, rel.r(), (rel.th() - body).degree(), ball_vel.r());
 }
 
-std::optional<KickCommand> KickModel::commandFor(const Vector2D& ball_vel,
+std::optional<KickSolution> KickModel::commandFor(const Vector2D& ball_vel,
                                                  const Vector2D& target_vel, AngleDeg body,
                                                  double rate) const {
     if (!(rate > 0.0) || !ball_vel.isValid() || !target_vel.isValid()) return std::nullopt;
@@ -84,7 +84,7 @@ std::optional<KickCommand> KickModel::commandFor(const Vector2D& ball_vel,
     const Vector2D a = target_vel - ball_vel;
     const double len = a.r();
     if (len > maxAccel(rate) + kRangeEps) return std::nullopt;
-    KickCommand cmd;
+    KickSolution cmd;
     cmd.power = std::min(len / rate, max_power_);
     cmd.dir = len > 0.0 ? (a.th() - body).degree() : 0.0;
     return cmd;

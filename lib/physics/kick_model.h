@@ -27,7 +27,7 @@
 
 namespace ss2d {
 
-struct KickCommand {
+struct KickSolution {
     double power = 0.0;
     double dir = 0.0;  // relative to the body, degrees
 };
@@ -75,7 +75,7 @@ class KickModel {
     // the kick (the ball's next position is ball_pos + target_vel; its reported
     // velocity then is target_vel * ball_decay). nullopt if the rate is 0, the
     // target is faster than ball_speed_max, or it needs more than maxAccel(rate).
-    std::optional<KickCommand> commandFor(const Vector2D& ball_vel, const Vector2D& target_vel,
+    std::optional<KickSolution> commandFor(const Vector2D& ball_vel, const Vector2D& target_vel,
                                           AngleDeg body, double rate) const;
     // Fastest moved speed one kick can give towards absolute direction `dir`
     // (ball_speed_max included); nullopt if that direction cannot be reached.

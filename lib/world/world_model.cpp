@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geom/angle_deg.h"
+#include "physics/kick_model.h"
 #include "protocol/markers.h"
 #include "world/observation.h"
 
@@ -29,7 +30,7 @@ bool ballPlacedAtCentre(PlayMode m) {
 
 }  // namespace
 
-double SelfState::head() const { return AngleDeg::normalize(body + neck); }
+double SelfObject::head() const { return AngleDeg::normalize(body + neck); }
 
 WorldModel::WorldModel() = default;
 
@@ -185,16 +186,15 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
         // Set plays: the ball lies still where the referee put it.
         ball_filter_.reset(ball_filter_.pos(), std::pow(ball_filter_.posStdDev(), 2), {0.0, 0.0}, 1e-6);
     } else if (kicked && ball_filter_.valid()) {
-        // Our kick: acceleration from the kick model (power rate with distance and angle).
-        const Vector2D rel = ball_filter_.pos() - (self_.pos - step);
-        const double dir_diff = std::fabs(
-            AngleDeg::normalize(rel.th().degree() - AngleDeg::normalize(self_.body - turn)));
-        const double rate = type.kickRate(rel.r(), dir_diff, sp);
-        double accel = last_kick_->power * rate;
-        accel = std::min(accel, sp.ball_accel_max);
-        const Vector2D a = Vector2D::polar2vector(
-            accel, AngleDeg(self_.body - turn + last_kick_->dir));
-        ball_filter_.predict(a, std::pow(accel * type.kick_rand + 0.05, 2));
+        // Our kick, through the one kick model: rate from the ball's distance and angle.
+        const KickModel kick(sp, type);
+        const Vector2D kicker = self_.pos - step;
+        const AngleDeg body_then(AngleDeg::normalize(self_.body - turn));
+        const double rate = kick.kickRate(kicker, body_then, ball_filter_.pos());
+        const Vector2D a = kick.accel(last_kick_->power, last_kick_->dir, body_then, rate);
+        const double noise = kick.noiseMax(last_kick_->power, kicker, body_then,
+                                           ball_filter_.pos(), ball_filter_.vel());
+        ball_filter_.predict(a, noise * noise / 2.0 + 0.0025);
     } else {
         ball_filter_.predict();
     }
@@ -207,7 +207,7 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
     ++ball_.seen_count;
 
     // --- Others: carried by their last velocity (players decay it by 0.4 a step). ---
-    for (PlayerState& p : players_) {
+    for (PlayerObject& p : players_) {
         if (p.pos_count < kStepCycles) p.pos += p.vel / type.player_decay;
         ++p.pos_count;
         ++p.vel_count;
@@ -216,7 +216,7 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
         p.pos_var += 0.8 + p.vel.r2();
     }
     players_.erase(std::remove_if(players_.begin(), players_.end(),
-                                  [](const PlayerState& p) { return p.pos_count > 30; }),
+                                  [](const PlayerObject& p) { return p.pos_count > 30; }),
                    players_.end());
 
     last_kick_.reset();
@@ -361,7 +361,7 @@ void WorldModel::updatePlayersFromSight(const SeeMessage& m) {
     for (std::size_t i = 0; i < sights.size(); ++i) {
         const Sight& s = sights[i];
         for (std::size_t j = 0; j < players_.size(); ++j) {
-            const PlayerState& p = players_[j];
+            const PlayerObject& p = players_[j];
             if (s.side != Side::Neutral && p.side != Side::Neutral && p.side != s.side) continue;
             if (s.unum != 0 && p.unum != 0 && p.unum != s.unum) continue;
             const double d = p.pos.dist(s.pos);
@@ -388,14 +388,14 @@ void WorldModel::updatePlayersFromSight(const SeeMessage& m) {
     for (std::size_t i = 0; i < sights.size(); ++i) {
         const Sight& s = sights[i];
         if (assigned[i] < 0) {
-            PlayerState fresh;
+            PlayerObject fresh;
             fresh.pos = s.pos;
             fresh.pos_var = s.var;
             fresh.pos_count = 1;  // marks "new" for the blend below
             players_.push_back(fresh);
             assigned[i] = static_cast<int>(players_.size()) - 1;
         }
-        PlayerState& p = players_[static_cast<std::size_t>(assigned[i])];
+        PlayerObject& p = players_[static_cast<std::size_t>(assigned[i])];
         if (s.side != Side::Neutral) p.side = s.side;
         if (s.unum != 0) {
             p.unum = s.unum;
@@ -454,7 +454,7 @@ void WorldModel::removeGhosts(const SeeMessage& m) {
     // A player we believe stands well inside our view and within sight range, but was not in
     // this see, is not there.
     players_.erase(std::remove_if(players_.begin(), players_.end(),
-                                  [&](const PlayerState& p) {
+                                  [&](const PlayerObject& p) {
                                       if (p.pos_count == 0) return false;
                                       const double d = p.pos.dist(self_.pos);
                                       const double slack = std::sqrt(p.pos_var) * 2.0 + 1.0;
@@ -465,9 +465,60 @@ void WorldModel::removeGhosts(const SeeMessage& m) {
                    players_.end());
 }
 
+const InterceptTable& WorldModel::intercept() const {
+    if (intercept_generation_ == generation_) return intercept_;
+    const ServerParam& sp = game_.server_param;
+    std::vector<Interceptor> who;
+    who.reserve(players_.size() + 1);
+    Interceptor me;
+    me.id = -1;
+    me.pos = self_.pos;
+    me.vel = self_.vel;
+    me.body = self_.body;
+    me.type = &selfType();
+    me.control_radius = me.type->kickableArea(sp);
+    who.push_back(me);
+    for (std::size_t i = 0; i < players_.size(); ++i) {
+        const PlayerObject& p = players_[i];
+        if (p.pos_count > 10) continue;
+        Interceptor o;
+        o.id = static_cast<int>(i);
+        o.pos = p.pos;
+        o.vel = p.vel;
+        if (p.body && p.body_count <= 2) o.body = p.body;
+        o.type = game_.player_types.get(p.type < 0 ? 0 : p.type);
+        if (!o.type) o.type = game_.player_types.get(0);
+        o.control_radius = o.type->kickableArea(sp);
+        o.pos_count = p.pos_count;
+        who.push_back(o);
+    }
+    intercept_.compute(sp, ball_.pos, ball_.vel, who);
+    intercept_generation_ = generation_;
+    return intercept_;
+}
+
+int WorldModel::selfInterceptCycle() const {
+    const auto* r = intercept().fastest([](int id) { return id == -1; });
+    return r ? r->cycle : 1000;
+}
+
+const InterceptResult* WorldModel::fastestTeammate() const {
+    return intercept().fastest([this](int id) {
+        return id >= 0 && players_[static_cast<std::size_t>(id)].side == self_.side;
+    });
+}
+
+const InterceptResult* WorldModel::fastestOpponent() const {
+    return intercept().fastest([this](int id) {
+        return id >= 0 && players_[static_cast<std::size_t>(id)].side != self_.side &&
+               players_[static_cast<std::size_t>(id)].side != Side::Neutral;
+    });
+}
+
 void WorldModel::updateLines() {
+    ++generation_;
     std::vector<double> opp_x, our_x;
-    for (const PlayerState& p : players_) {
+    for (const PlayerObject& p : players_) {
         if (p.pos_count > 30) continue;
         if (p.side == self_.side) our_x.push_back(p.pos.x);
         else if (p.side != Side::Neutral) opp_x.push_back(p.pos.x);
@@ -480,7 +531,7 @@ void WorldModel::updateLines() {
     offside_line_x_ = std::max({0.0, second_opp, ball_x});
     const double second_our = our_x.size() >= 2 ? our_x[1] : our_x[0];
     our_defence_line_x_ = std::min({0.0, second_our, ball_x});
-    for (PlayerState& p : players_) {
+    for (PlayerObject& p : players_) {
         p.dist_from_self = p.pos.dist(self_.pos);
         p.dist_from_ball = ball_.known() ? p.pos.dist(ball_.pos) : 1e3;
     }
@@ -502,7 +553,7 @@ void WorldModel::onTeammateSaid(int unum, double dir, std::string_view text) {
 void WorldModel::onChangePlayerType(const ChangePlayerTypeMessage& m) {
     if (!m.type) return;
     if (m.unum == self_.unum) self_.type = *m.type;
-    for (PlayerState& p : players_) {
+    for (PlayerObject& p : players_) {
         if (p.side == self_.side && p.unum == m.unum) p.type = *m.type;
     }
 }
@@ -530,7 +581,7 @@ void WorldModel::onFullState(const FullStateMessage& m) {
             localizer_.setPose(Vector2D(fp.x, fp.y), fp.body, 0.001);
             continue;
         }
-        PlayerState p;
+        PlayerObject p;
         p.side = fp.side;
         p.unum = fp.unum;
         p.goalie = fp.goalie;
@@ -546,15 +597,15 @@ void WorldModel::onFullState(const FullStateMessage& m) {
     updateLines();
 }
 
-std::vector<const PlayerState*> WorldModel::teammates() const {
-    std::vector<const PlayerState*> out;
-    for (const PlayerState& p : players_) if (p.side == self_.side) out.push_back(&p);
+std::vector<const PlayerObject*> WorldModel::teammates() const {
+    std::vector<const PlayerObject*> out;
+    for (const PlayerObject& p : players_) if (p.side == self_.side) out.push_back(&p);
     return out;
 }
 
-std::vector<const PlayerState*> WorldModel::opponents() const {
-    std::vector<const PlayerState*> out;
-    for (const PlayerState& p : players_) {
+std::vector<const PlayerObject*> WorldModel::opponents() const {
+    std::vector<const PlayerObject*> out;
+    for (const PlayerObject& p : players_) {
         if (p.side != self_.side && p.side != Side::Neutral) out.push_back(&p);
     }
     return out;
@@ -577,7 +628,7 @@ bool WorldModel::selfTackleable() const {
            std::fabs(rel.y) <= sp.tackle_width * 0.5;
 }
 
-bool WorldModel::kickableBy(const PlayerState& p) const {
+bool WorldModel::kickableBy(const PlayerObject& p) const {
     if (!ball_.known()) return false;
     const PlayerType* t = game_.player_types.get(p.type < 0 ? 0 : p.type);
     return p.pos.dist(ball_.pos) < (t ? t->kickableArea(game_.server_param) : 1.085);

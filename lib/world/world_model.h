@@ -9,6 +9,7 @@
 #include "protocol/player_command.h"
 #include "world/ball_filter.h"
 #include "world/game_state.h"
+#include "world/intercept_table.h"
 #include "world/self_localizer.h"
 
 namespace ss2d {
@@ -17,7 +18,7 @@ namespace ss2d {
 // whichever side the server put us on (for the right team the server's frame is turned by
 // 180 degrees). Counts are cycles since the quantity was last observed (0 = this cycle).
 
-struct SelfState {
+struct SelfObject {
     Side side = Side::Neutral;
     int unum = 0;
     bool goalie = false;
@@ -44,7 +45,7 @@ struct SelfState {
     int focus_unum = 0;
 };
 
-struct BallState {
+struct BallObject {
     Vector2D pos{0.0, 0.0};
     Vector2D vel{0.0, 0.0};
     int pos_count = 1000;
@@ -54,7 +55,7 @@ struct BallState {
     bool known() const { return pos_count < 1000; }
 };
 
-struct PlayerState {
+struct PlayerObject {
     Side side = Side::Neutral;  // Neutral: team unknown
     int unum = 0;               // 0: unknown
     bool goalie = false;
@@ -103,21 +104,28 @@ public:
     // The commands sent this cycle, read back from the datagram.
     void onCommandsSent(const std::vector<PlayerCommand>& commands);
 
-    const SelfState& self() const { return self_; }
-    const BallState& ball() const { return ball_; }
-    const std::vector<PlayerState>& players() const { return players_; }
-    std::vector<const PlayerState*> teammates() const;
-    std::vector<const PlayerState*> opponents() const;
+    const SelfObject& self() const { return self_; }
+    const BallObject& ball() const { return ball_; }
+    const std::vector<PlayerObject>& players() const { return players_; }
+    std::vector<const PlayerObject*> teammates() const;
+    std::vector<const PlayerObject*> opponents() const;
 
     // Offside line (x of the second-last opponent or the ball, at least 0) and our defence
     // line (x of our second-last player or the ball, at most 0), team frame.
     double offsideLineX() const { return offside_line_x_; }
     double ourDefenceLineX() const { return our_defence_line_x_; }
 
+    // Who reaches the ball first, on its predicted path (computed on first use each update).
+    // Result ids: -1 is self, otherwise the index into players().
+    const InterceptTable& intercept() const;
+    int selfInterceptCycle() const;
+    const InterceptResult* fastestTeammate() const;
+    const InterceptResult* fastestOpponent() const;
+
     bool selfKickable() const;
     bool selfCatchable() const;
     bool selfTackleable() const;
-    bool kickableBy(const PlayerState& p) const;
+    bool kickableBy(const PlayerObject& p) const;
 
     // Hook for team communication: decoded messages land here (format comes later).
     void onTeammateSaid(int unum, double dir, std::string_view text);
@@ -136,9 +144,9 @@ private:
     bool inViewCone(const Vector2D& p, double margin_deg) const;
 
     GameState game_;
-    SelfState self_;
-    BallState ball_;
-    std::vector<PlayerState> players_;
+    SelfObject self_;
+    BallObject ball_;
+    std::vector<PlayerObject> players_;
     SelfLocalizer localizer_;
     BallFilter ball_filter_;
 
@@ -155,6 +163,9 @@ private:
     int last_sense_time_ = -1;
     bool trust_fullstate_ = false;
     int last_see_time_ = -1;
+    mutable InterceptTable intercept_;
+    mutable long intercept_generation_ = -1;
+    long generation_ = 0;  // bumped by every sensor update
     double offside_line_x_ = 0.0;
     double our_defence_line_x_ = 0.0;
 };

@@ -335,7 +335,14 @@ def cmd_report(argv: List[str]) -> int:
                 rows.append(json.load(f))
     if not rows:
         _die("no game results under %s" % a.out)
-    finish(rows, a.out, a.no_plot, "")
+    title = ""
+    try:
+        with open(os.path.join(a.out, "match.json")) as f:
+            spec = json.load(f)["spec"]
+        title = "%s vs %s" % (spec["our_name"], spec["their_name"])
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
+    finish(rows, a.out, a.no_plot, title)
     return 0
 
 

@@ -29,6 +29,10 @@ DEFAULT_TEAM_ARGS = ["-h", "{host}", "-p", "{port}", "-P", "{coach_port}", "-t",
 PLAYERS = 11
 # Seconds a departure may precede the server's end-of-game message.
 FAULT_GRACE = 3.0
+# The server kicks off kick_off_wait (100) steps after the last player connects, about 5 s.
+KICKOFF_TIMEOUT = 30.0
+# A client last heard this many cycles before time_over had left before the end.
+DEPARTURE_SLACK = 5
 
 
 @dataclass
@@ -111,6 +115,7 @@ class _Game:
         self.names: Dict[str, str] = {}  # "ours"/"theirs" -> name seen by the server
         self.fail_kind: Optional[str] = None
         self.fail_reason = ""
+        self.suspect = None  # (kind, reason) of a departure seen near the end of the game
         self._out_pos = 0
 
     # -- helpers -------------------------------------------------------------------------
@@ -215,17 +220,16 @@ class _Game:
             if rc is not None and rc != 0:
                 time.sleep(0.2)  # let the server report what did connect
                 self.pump()
-                n = st.count(name) if name else 0
-                if not name:
-                    name = next((t for t in st.team_order if t != other_name), None)
-                    n = st.count(name) if name else 0
+                name = next((t for t in st.team_order if t != other_name), None)
+                n = st.count_joined(name) if name else 0
                 self.fail(who + "_no_connect", "%s script exited rc=%d with %d/%d players "
                           "connected" % (who, rc, n, PLAYERS))
                 return False
             dep = st.early_departures
             if dep:
-                self.fail(who + "_crashed", "%s lost a client before kick-off: %s" %
-                          (who, dep[0][2]))
+                culprit = self.who_is(dep[0][0]) or who
+                self.fail(culprit + "_crashed", "%s lost a client before kick-off: %s" %
+                          (culprit, dep[0][2]))
                 return False
             if time.monotonic() > deadline:
                 self.fail(who + "_no_connect", "%s connected %d/%d players in %.0f s" %
@@ -274,10 +278,10 @@ class _Game:
                     time.monotonic() - suspect_since > FAULT_GRACE:
                 self.fail(*suspect)
                 return
-            if not st.kicked_off and time.monotonic() - connected > self.spec.connect_timeout:
+            if not st.kicked_off and time.monotonic() - connected > KICKOFF_TIMEOUT:
                 # e.g. nr_normal_halfs=0: auto mode never kicks off.
                 self.fail("no_kickoff", "no kick-off %.0f s after both teams connected" %
-                          self.spec.connect_timeout)
+                          KICKOFF_TIMEOUT)
                 return
             if time.monotonic() - start > self.spec.game_timeout:
                 self.fail("timeout", "game still running after %.0f s" % self.spec.game_timeout)
@@ -286,6 +290,23 @@ class _Game:
         # The server exited with the fault still unexplained by the end of the game.
         if suspect_since is not None and not self.watcher.state.game_over:
             self.fail(*suspect)
+        self.suspect = suspect if suspect_since is not None else None
+
+    def check_departures(self, ref: "logs.RefereeLog") -> None:
+        """A client left around the end of a fast game: was it before time_over? The text log
+        tells the last cycle each client was heard from."""
+        end = ref.end_cycle()
+        if end is None:
+            self.fail(*self.suspect)
+            return
+        for who in ("ours", "theirs"):
+            name = self.names.get(who)
+            silent = ref.silent_clients(name, end - DEPARTURE_SLACK) if name else []
+            if silent:
+                client, cycle = silent[0]
+                self.fail(who + "_crashed", "%s: %s fell silent at cycle %d of %d (%s)" %
+                          (who, client, cycle, end, self.suspect[1]))
+                return
 
     def missed_note(self) -> str:
         n = self.watcher.state.missed_cycles
@@ -361,6 +382,8 @@ class _Game:
             glog = logs.parse_rcg(rcg)
             ref = logs.parse_rcl(rcl) if rcl else None
             parsed = outcome(glog, ref, s.our_side)
+            if self.fail_kind is None and self.suspect is not None and ref is not None:
+                self.check_departures(ref)
         except logs.LogError as e:
             self.fail("log_error", str(e))
         # A game stopped before kick-off has no score worth reporting.

@@ -61,9 +61,23 @@ class GameLog:
 
 @dataclass
 class RefereeLog:
-    """Referee messages from the .rcl, in order: (cycle, message)."""
+    """Referee messages from the .rcl, in order: (cycle, message); and per client
+    ("TEAM_UNUM" or "TEAM_Coach") the last cycle the server received something from it."""
 
     messages: List[Tuple[int, str]] = field(default_factory=list)
+    last_recv: Dict[str, int] = field(default_factory=dict)
+
+    def end_cycle(self) -> Optional[int]:
+        for c, m in reversed(self.messages):
+            if m == "time_over":
+                return c
+        return None
+
+    def silent_clients(self, team: str, before: int) -> List[Tuple[str, int]]:
+        """Clients of `team` whose last message came before cycle `before`, oldest first."""
+        out = [(k, c) for k, c in self.last_recv.items()
+               if k.rsplit("_", 1)[0] == team and c < before]
+        return sorted(out, key=lambda kc: kc[1])
 
     def has(self, msg: str) -> bool:
         return any(m == msg for _, m in self.messages)
@@ -226,6 +240,7 @@ def parse_rcg(path: str) -> GameLog:
 
 
 _REFEREE_RE = re.compile(r"^(\d+),\d+\s+\(referee ([A-Za-z0-9_]+)\)")
+_RECV_RE = re.compile(r"^(\d+),\d+\s+Recv ([-_A-Za-z0-9]+_(?:\d+|Coach)): ")
 
 
 def parse_rcl(path: str) -> RefereeLog:
@@ -236,6 +251,11 @@ def parse_rcl(path: str) -> RefereeLog:
     try:
         with _open_text(path) as f:
             for line in f:
+                if "\tRecv " in line:
+                    m = _RECV_RE.match(line)
+                    if m:
+                        ref.last_recv[m.group(2)] = int(m.group(1))
+                    continue
                 if "(referee " not in line:
                     continue
                 m = _REFEREE_RE.match(line)

@@ -27,9 +27,11 @@ def game_table(rows: List[dict]) -> str:
         body.append([str(r["game"]), r["our_side"], score, pen, r["result"],
                      _cell(r.get("end_reason")), "%.1f" % float(r.get("wall_seconds") or 0),
                      _cell(r.get("reason"))])
-    widths = [max(len(x) for x in col) for col in zip(head, *body)] if body else [len(h) for h in head]
+    widths = [max(len(x) for x in col) for col in zip(head, *body)]
     widths[-1] = 0  # the note runs to the end of the line
-    fmt = lambda cells: "  ".join(c.ljust(w) for c, w in zip(cells, widths)).rstrip()
+
+    def fmt(cells):
+        return "  ".join(c.ljust(w) for c, w in zip(cells, widths)).rstrip()
     return "\n".join([fmt(head)] + [fmt(b) for b in body])
 
 
@@ -115,13 +117,15 @@ def write_plot(rows: List[dict], path: str, title: str = "") -> Optional[str]:
         lo, hi = s.win_ci
         ax2.errorbar([0], [s.win_rate], yerr=[[s.win_rate - lo], [hi - s.win_rate]], fmt="o",
                      color="#1565c0", capsize=8, markersize=8)
+        # Label beside the point, moved down near the top so that it stays inside the axes.
         ax2.annotate("%.2f [%.2f, %.2f]" % (s.win_rate, lo, hi), (0, s.win_rate),
-                     textcoords="offset points", xytext=(12, 0), va="center")
+                     textcoords="offset points", xytext=(12, -14 if s.win_rate > 0.9 else 0),
+                     va="center")
     else:
         ax2.text(0, 0.5, "no decided game", ha="center")
     ax2.axhline(0.5, color="#bbbbbb", linestyle="--", linewidth=1)
     ax2.set_xlim(-1, 1.6)
-    ax2.set_ylim(0, 1)
+    ax2.set_ylim(-0.03, 1.05)
     ax2.set_xticks([])
     ax2.set_ylabel("win rate")
     ax2.set_title("W/D/L %d/%d/%d" % (s.wins, s.draws, s.losses))

@@ -24,6 +24,7 @@ _HETERO_SEED_RE = re.compile(r"Hetero Player Seed: (-?\d+)")
 class ServerState:
     ready: bool = False  # the server is listening
     players: Dict[str, Set[int]] = field(default_factory=dict)  # team -> unums connected
+    joined: Dict[str, Set[int]] = field(default_factory=dict)  # ... including those gone since
     team_order: List[str] = field(default_factory=list)  # first connected is the left team
     coaches: Set[str] = field(default_factory=set)
     kicked_off: bool = False
@@ -39,6 +40,9 @@ class ServerState:
 
     def count(self, team: str) -> int:
         return len(self.players.get(team, ()))
+
+    def count_joined(self, team: str) -> int:
+        return len(self.joined.get(team, ()))
 
     def first_departure_of(self, team: str) -> Optional[str]:
         for t, _, line in self.early_departures:
@@ -71,8 +75,10 @@ class ServerWatcher:
             team, unum = m.group(1), int(m.group(2))
             if team not in s.players:
                 s.players[team] = set()
+                s.joined[team] = set()
                 s.team_order.append(team)
             s.players[team].add(unum)
+            s.joined[team].add(unum)
             return
         m = _COACH_RE.search(line)
         if m:

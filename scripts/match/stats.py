@@ -19,8 +19,10 @@ def wilson_interval(wins: int, n: int, z: float = Z95) -> Optional[Tuple[float, 
     denom = 1.0 + z2 / n
     centre = (p + z2 / (2.0 * n)) / denom
     half = z * math.sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / denom
-    # Clamp rounding noise at the ends (0/n and n/n give exactly 0 and 1 in exact arithmetic).
-    return max(0.0, centre - half), min(1.0, centre + half)
+    # 0/n and n/n reach exactly 0 and 1 in exact arithmetic; do not let rounding move them.
+    lo = 0.0 if wins == 0 else max(0.0, centre - half)
+    hi = 1.0 if wins == n else min(1.0, centre + half)
+    return lo, hi
 
 
 def mean_and_sem(values: Sequence[float]) -> Tuple[Optional[float], Optional[float]]:

@@ -49,9 +49,9 @@ bool SamplePlayer::theirSetPlay() const {
 }
 
 int SamplePlayer::teammatesNearerToBall() const {
-    const BallState& ball = world().ball();
+    const BallObject& ball = world().ball();
     int n = 0;
-    for (const PlayerState* p : world().teammates()) {
+    for (const PlayerObject* p : world().teammates()) {
         if (p->pos_count < 5 && p->dist_from_ball + 0.5 < ball.dist_from_self) ++n;
     }
     return n;
@@ -59,7 +59,7 @@ int SamplePlayer::teammatesNearerToBall() const {
 
 double SamplePlayer::nearestOpponentToBall() const {
     double best = 1e3;
-    for (const PlayerState* p : world().opponents()) {
+    for (const PlayerObject* p : world().opponents()) {
         if (p->pos_count < 5) best = std::min(best, p->dist_from_ball);
     }
     return best;
@@ -80,8 +80,8 @@ void SamplePlayer::scan(CommandBuffer& commands) {
 }
 
 void SamplePlayer::lookAtBall(CommandBuffer& commands) {
-    const SelfState& self = world().self();
-    const BallState& ball = world().ball();
+    const SelfObject& self = world().self();
+    const BallObject& ball = world().ball();
     if (!ball.known()) return;
     // Look where the ball will be next cycle, within the neck's reach.
     const Vector2D next = ball.pos + ball.vel;
@@ -95,7 +95,7 @@ void SamplePlayer::lookAtBall(CommandBuffer& commands) {
 
 void SamplePlayer::goTo(const Vector2D& target, double tolerance, double power,
                         CommandBuffer& commands) {
-    const SelfState& self = world().self();
+    const SelfObject& self = world().self();
     const Vector2D rel = target - self.pos;
     if (rel.r() < tolerance) {
         // Arrived: face the ball only when the neck alone cannot keep it in view.
@@ -158,7 +158,7 @@ void SamplePlayer::decide(CommandBuffer& commands) {
         scan(commands);
         return;
     }
-    const SelfState& self = world().self();
+    const SelfObject& self = world().self();
     debugLog().text(DebugLog::kWorld,
                     "self " + std::to_string(self.pos.x) + " " + std::to_string(self.pos.y) +
                         " body " + std::to_string(self.body) + " ball " +
@@ -177,7 +177,7 @@ void SamplePlayer::decide(CommandBuffer& commands) {
 }
 
 void SamplePlayer::decideGoalie(CommandBuffer& commands) {
-    const BallState& ball = world().ball();
+    const BallObject& ball = world().ball();
     const Vector2D own_goal(-52.5, 0.0);
     const bool in_our_area = std::fabs(ball.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH &&
                              ball.pos.x < -ServerParam::PENALTY_AREA_X;
@@ -202,7 +202,7 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
 
 void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
     if (kickTowardGoal(commands)) return;
-    const BallState& ball = world().ball();
+    const BallObject& ball = world().ball();
     if (theirSetPlay()) {
         // Keep the required distance at their set play.
         Vector2D home = homePosition();
@@ -210,16 +210,12 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
         goTo(home, 1.0, 60.0, commands);
         return;
     }
-    if (teammatesNearerToBall() == 0 && !restartLock()) {
-        // Run to where the ball will be when we could get there (about 1 m per cycle).
-        const int ahead = std::min(10, static_cast<int>(ball.dist_from_self));
-        Vector2D aim = ball.pos;
-        Vector2D vel = ball.vel;
-        for (int i = 0; i < ahead; ++i) {
-            aim += vel;
-            vel *= game().server_param.ball_decay;
-        }
-        goTo(aim, 0.5, 100.0, commands);
+    // Go for the ball when no teammate gets there sooner, to where we would meet it.
+    const int mine = world().selfInterceptCycle();
+    const InterceptResult* mate = world().fastestTeammate();
+    if ((!mate || mine <= mate->cycle) && mine < InterceptTable::kHorizon && !restartLock()) {
+        const auto* me = world().intercept().fastest([](int id) { return id == -1; });
+        goTo(me ? me->point : ball.pos, 0.5, 100.0, commands);
         return;
     }
     const double power = world().self().stamina > 4000.0 ? 70.0 : 40.0;

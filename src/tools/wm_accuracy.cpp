@@ -124,7 +124,7 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
 
         // --- measure at decision time ---
         ++r.cycles;
-        const SelfState& self = wm.self();
+        const SelfObject& self = wm.self();
         const FullStatePlayer* me = nullptr;
         for (const auto& p : truth->players) {
             if (p.side == self.side && p.unum == self.unum) me = &p;
@@ -142,7 +142,7 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
 
         const Vector2D true_ball = wm.toTeamFrame({truth->ball_x, truth->ball_y});
         const Vector2D true_ball_vel = wm.toTeamFrame({truth->ball_vx, truth->ball_vy});
-        const BallState& b = wm.ball();
+        const BallObject& b = wm.ball();
         if (b.known()) {
             const double err = b.pos.dist(true_ball);
             const int cycle = g.time.cycle;
@@ -157,7 +157,7 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
             r.ball_by_age[ageBucket(b.seen_count)].add(err);
         }
 
-        for (const PlayerState& p : wm.players()) {
+        for (const PlayerObject& p : wm.players()) {
             // The true player nearest to the model's: did we name it right?
             const FullStatePlayer* nearest = nullptr;
             double nearest_d = 1e9;

@@ -1,4 +1,4 @@
-#include "agent/game_state.h"
+#include "world/game_state.h"
 
 #include <gtest/gtest.h>
 

@@ -15,6 +15,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -50,6 +51,9 @@ struct Fixture {
     std::map<int, FullStateMessage> full;   // last fullstate of each cycle
     std::map<int, SenseBodyMessage> sense;  // keyed by the sense_body's own time
     std::map<int, std::string> sent;        // all commands sent in a cycle
+    // Cycles in which the referee changed the play mode: the server may move players then
+    // (e.g. out of the penalty area for a goalie's free kick), which is no physics.
+    std::set<int> referee_cycles;
 };
 
 std::optional<Fixture> load(const std::string& name) {
@@ -83,6 +87,8 @@ std::optional<Fixture> load(const std::string& name) {
             f.full[fs->time] = *fs;
         } else if (auto* sb = std::get_if<SenseBodyMessage>(&m)) {
             f.sense[sb->time] = *sb;
+        } else if (auto* h = std::get_if<HearMessage>(&m)) {
+            if (h->source == HearSource::Referee) f.referee_cycles.insert(h->time);
         }
     }
     return f;
@@ -226,6 +232,10 @@ TEST(PhysicsFixture, OwnPlayerOneStep) {
             if (next == f->full.end()) continue;
             const FullStateMessage& fs1 = next->second;
             if (!isPlayOn(fs0) || !isPlayOn(fs1)) continue;
+            if (f->referee_cycles.count(t) || f->referee_cycles.count(t + 1)) {
+                ++skipped;
+                continue;
+            }
             const FullStatePlayer* me0 = findPlayer(fs0, f->side, f->unum);
             const FullStatePlayer* me1 = findPlayer(fs1, f->side, f->unum);
             const auto sb = f->sense.find(t + 1);
@@ -285,6 +295,11 @@ TEST(PhysicsFixture, OwnPlayerOneStep) {
                 EXPECT_LE(db, m.turnNoiseMax(rotation) + kAngleTol) << name << " cycle " << t;
                 body_turn_err.add(db);
                 if (std::fabs(rotation) > 1.0) body_turn_budget.add(db / m.turnNoiseMax(rotation));
+            } else if (is_dash) {
+                // An exhausted dash turns the body (legs of unequal power), with turn noise.
+                const double omega = m.dashEffect(s, cmd.a, cmd.b).turn;
+                EXPECT_LE(db, m.turnNoiseMax(omega) + kAngleTol) << name << " cycle " << t;
+                body_other_err.add(db);
             } else {
                 EXPECT_LE(db, kAngleTol) << name << " cycle " << t;
                 body_other_err.add(db);
@@ -503,6 +518,10 @@ TEST(PhysicsFixture, Kicks) {
         const Vector2D ball_vel(fs0->ball_vx, fs0->ball_vy);
         const Vector2D ball1(fs1->ball_x, fs1->ball_y);
         bool usable = true;
+        for (const auto& rec : recs) {
+            // A set play began: the referee may have placed the ball.
+            if (rec.f.referee_cycles.count(t) || rec.f.referee_cycles.count(t + 1)) usable = false;
+        }
         for (const FullStatePlayer& p : fs1->players) {
             if (ball1.dist({p.x, p.y}) < 0.4) usable = false;  // ball collision after the kick
             if (!(p.kicking || p.tackling)) continue;

@@ -1,0 +1,53 @@
+// The world model measured against the server's truth on the committed fullstate recordings
+// (default noise), with the thresholds the project holds itself to, and replay determinism.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+
+namespace {
+
+std::string run(const std::string& cmd) {
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+    std::string out;
+    char buf[4096];
+    while (pipe && fgets(buf, sizeof(buf), pipe.get())) out += buf;
+    return out;
+}
+
+std::map<std::string, double> summary(const std::string& out) {
+    std::map<std::string, double> kv;
+    const auto pos = out.rfind('\n', out.size() - 2);
+    std::istringstream last(out.substr(pos == std::string::npos ? 0 : pos + 1));
+    std::string item;
+    while (last >> item) {
+        const auto eq = item.find('=');
+        if (eq != std::string::npos) kv[item.substr(0, eq)] = std::stod(item.substr(eq + 1));
+    }
+    return kv;
+}
+
+TEST(WorldModelAccuracy, MeetsTheTargetsOnTheRecordings) {
+    const std::string out = run(std::string(SS2D_BIN_DIR) + "/wm_accuracy");
+    std::cout << out;
+    auto kv = summary(out);
+    ASSERT_GT(kv["cycles"], 20000) << "tens of thousands of player-cycles expected";
+    EXPECT_LE(kv["self_pos_mean"], 0.05);
+    EXPECT_LE(kv["self_pos_p95"], 0.12);
+    EXPECT_LE(kv["body_dir_mean"], 0.70);
+    EXPECT_LE(kv["ball_pos_mean"], 0.30);
+    EXPECT_GT(kv["ball_vel_mean"], 0.0) << "no ball velocity samples";
+    EXPECT_LE(kv["ball_vel_mean"], 0.07);
+    EXPECT_LE(kv["players_pos_mean"], 0.85);
+    EXPECT_GE(kv["identified"], 0.9);
+}
+
+TEST(WorldModelAccuracy, ReplayIsDeterministic) {
+    const std::string cmd = std::string(SS2D_BIN_DIR) + "/wm_accuracy";
+    EXPECT_EQ(run(cmd), run(cmd));
+}
+
+}  // namespace

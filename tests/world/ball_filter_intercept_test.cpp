@@ -1,0 +1,84 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "world/ball_filter.h"
+#include "world/intercept_table.h"
+
+namespace ss2d {
+namespace {
+
+TEST(BallFilter, ConvergesOnARollingBallFromNoisySights) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> noise(-0.3, 0.3);
+    BallFilter f;
+    f.configure(0.94, 0.0);
+    Vector2D pos(0.0, 0.0), vel(1.5, 0.5);
+    const Eigen::Matrix2d cov = Eigen::Matrix2d::Identity() * (0.6 * 0.6 / 12.0);
+    for (int t = 0; t < 15; ++t) {
+        if (t > 0) {
+            f.predict();
+            pos += vel;
+            vel *= 0.94;
+        }
+        BallFilter::Observation obs;
+        obs.pos = pos + Vector2D(noise(rng), noise(rng));
+        obs.pos_cov = cov;
+        f.update(obs);
+    }
+    EXPECT_LT(f.pos().dist(pos), 0.2);
+    EXPECT_LT(f.vel().dist(vel), 0.06);
+}
+
+TEST(BallFilter, AnUnforeseenKickRestartsTheFilter) {
+    BallFilter f;
+    f.configure(0.94, 0.05);
+    f.reset({10.0, 0.0}, 0.01, {0.0, 0.0}, 1e-4);
+    f.predict();
+    BallFilter::Observation obs;
+    obs.pos = {12.5, 1.0};  // kicked away by someone else
+    obs.pos_cov = Eigen::Matrix2d::Identity() * 0.01;
+    EXPECT_FALSE(f.update(obs));
+    EXPECT_LT(f.pos().dist(obs.pos), 1e-9);
+}
+
+TEST(InterceptTable, AStillBallStraightAheadTakesTheDashTable) {
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    Interceptor me;
+    me.id = -1;
+    me.pos = {0.0, 0.0};
+    me.body = 0.0;
+    me.type = &type;
+    me.control_radius = type.kickableArea(sp);
+    InterceptTable t;
+    t.compute(sp, {10.0, 0.0}, {0.0, 0.0}, {me});
+    ASSERT_EQ(t.results().size(), 1u);
+    // 10 m less the 1.085 m kickable area: the default type covers 8.915 m in this many dashes.
+    EXPECT_EQ(t.results()[0].cycle, type.cyclesToCover(10.0 - 1.085, sp));
+}
+
+TEST(InterceptTable, FacingAwayCostsTurnsAndAnOncomingBallComesSooner) {
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    Interceptor me;
+    me.pos = {0.0, 0.0};
+    me.body = 180.0;
+    me.type = &type;
+    me.control_radius = type.kickableArea(sp);
+    InterceptTable t;
+    t.compute(sp, {10.0, 0.0}, {0.0, 0.0}, {me});
+    const int facing_away = t.results()[0].cycle;
+    EXPECT_EQ(facing_away, type.cyclesToCover(10.0 - 1.085, sp) + 1);  // one 180 turn at rest
+
+    me.body = 0.0;
+    t.compute(sp, {10.0, 0.0}, {-1.0, 0.0}, {me});
+    EXPECT_LT(t.results()[0].cycle, type.cyclesToCover(10.0 - 1.085, sp));
+    // And a ball that leaves the field first is never reached.
+    t.compute(sp, {50.0, 0.0}, {2.5, 0.0}, {me});
+    EXPECT_EQ(t.results()[0].cycle, -1);
+}
+
+}  // namespace
+}  // namespace ss2d
