@@ -1,6 +1,6 @@
 #pragma once
 
-#include "agent/command_buffer.h"
+#include "protocol/command_buffer.h"
 #include "agent/options.h"
 #include "agent/player_agent.h"
 #include "agent/session.h"

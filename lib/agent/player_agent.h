@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "agent/command_buffer.h"
+#include "protocol/command_buffer.h"
 #include "world/game_state.h"
 #include "world/world_model.h"
 #include "agent/options.h"
