@@ -2,6 +2,7 @@
 # Order follows the dependency graph: debug, geom <- param <- protocol <- net <- world <- agent.
 add_subdirectory(debug)
 add_subdirectory(geom)
+add_subdirectory(formation)
 add_subdirectory(param)
 add_subdirectory(physics)
 add_subdirectory(protocol)

@@ -17,7 +17,11 @@ Overloaded(F...) -> Overloaded<F...>;
 }  // namespace
 
 CoachAgent::CoachAgent(CoachConfig config)
-    : config_(std::move(config)), session_("sample_coach", [this] { return game_.time.cycle; }) {}
+    : config_(std::move(config)),
+      game_(world_.game()),
+      session_("sample_coach", [this] { return game_.time.cycle; }) {
+    game_.team_name = config_.team_name;
+}
 
 CoachAgent::~CoachAgent() = default;
 
@@ -98,24 +102,11 @@ bool CoachAgent::handle(const std::string& text) {
 }
 
 void CoachAgent::updateGameState(const CoachMessage& message) {
+    world_.handle(message);
     std::visit(
         Overloaded{
-            [&](const CoachInitMessage& m) {
-                game_.side = m.side;
-                accepted_ = true;
-            },
-            [&](const ServerParamMessage& m) { game_.server_param.apply(m.values); },
-            [&](const PlayerParamMessage& m) { game_.player_param.apply(m.values); },
-            [&](const PlayerTypeMessage& m) { game_.applyPlayerType(m); },
-            [&](const SeeGlobalMessage& m) {
-                game_.advanceClock(m.time);
-                debug_log_.setTime(game_.time);
-            },
-            [&](const CoachHearMessage& m) {
-                if (m.source == CoachHearSource::Referee) {
-                    game_.applyReferee(m.event, m.play_mode, m.event_side, m.event_number);
-                }
-            },
+            [&](const CoachInitMessage&) { accepted_ = true; },
+            [&](const SeeGlobalMessage&) { debug_log_.setTime(game_.time); },
             [&](const ErrorMessage& m) {
                 ++health_.server_errors;
                 if (session_.firstTime("error " + m.text)) {

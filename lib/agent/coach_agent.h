@@ -6,6 +6,7 @@
 #include "agent/session.h"
 #include "debug/debug_log.h"
 #include "protocol/messages.h"
+#include "world/coach_world.h"
 
 namespace ss2d {
 
@@ -31,9 +32,10 @@ protected:
     virtual void decide(std::vector<std::string>& commands) = 0;
 
     const CoachConfig& config() const { return config_; }
-    const GameState& game() const { return game_; }
+    const GameState& game() const { return world_.game(); }
+    const CoachWorld& world() const { return world_; }
     DebugLog& debugLog() { return debug_log_; }
-    bool synchMode() const { return game_.server_param.synch_mode; }
+    bool synchMode() const { return world_.game().server_param.synch_mode; }
     void send(const std::string& command) { session_.send(command); }
 
 private:
@@ -42,7 +44,8 @@ private:
     void act();
 
     CoachConfig config_;
-    GameState game_;
+    CoachWorld world_;
+    GameState& game_;  // world_.game()
     AgentHealth health_;
     DebugLog debug_log_;
     Session session_;

@@ -8,7 +8,8 @@
 namespace ss2d {
 
 int InterceptTable::reachCycles(const ServerParam& sp, const Interceptor& who,
-                                const Vector2D& target, int after_cycles) {
+                                const Vector2D& target, int after_cycles,
+                                const DashDistanceTable& dash) {
     const PlayerType& type = *who.type;
     // Where inertia alone takes him by then.
     const double decay = type.player_decay;
@@ -40,7 +41,7 @@ int InterceptTable::reachCycles(const ServerParam& sp, const Interceptor& who,
             }
         }
     }
-    const int dashes = type.cyclesToCover(dist, sp);
+    const int dashes = dash.cyclesToCover(dist);
     if (dashes == DashDistanceTable::kNever) return 1000;
     return turns + dashes;
 }
@@ -55,11 +56,21 @@ void InterceptTable::compute(const ServerParam& sp, const Vector2D& ball_pos,
         s = ball.step(s);
     }
     results_.clear();
+    dash_tables_.clear();
+    dash_tables_.reserve(interceptors.size());  // keeps the pointers below stable
     for (const Interceptor& who : interceptors) {
         InterceptResult r{who.id, -1, Vector2D()};
         if (!who.type) {
             results_.push_back(r);
             continue;
+        }
+        const DashDistanceTable* dash = nullptr;
+        for (const auto& [t, table] : dash_tables_) {
+            if (t == who.type) dash = &table;
+        }
+        if (!dash) {
+            dash_tables_.emplace_back(who.type, who.type->dashDistanceTable(sp));
+            dash = &dash_tables_.back().second;
         }
         const int credit = std::min(who.pos_count, 3);
         for (int k = 0; k <= kHorizon; ++k) {
@@ -68,7 +79,7 @@ void InterceptTable::compute(const ServerParam& sp, const Vector2D& ball_pos,
                 std::fabs(b.y) > ServerParam::PITCH_HALF_WIDTH + 3.0) {
                 break;  // out of the field: nobody gets it in play
             }
-            if (reachCycles(sp, who, b, k) - credit <= k) {
+            if (reachCycles(sp, who, b, k, *dash) - credit <= k) {
                 r.cycle = k;
                 r.point = b;
                 break;

@@ -53,10 +53,13 @@ public:
     }
 
     // Cycles for one interceptor to reach `target` (turn + dash), exposed for tests and skills.
+    // `dash` is the interceptor type's dash-distance table.
     static int reachCycles(const ServerParam& sp, const Interceptor& who, const Vector2D& target,
-                           int after_cycles);
+                           int after_cycles, const DashDistanceTable& dash);
 
 private:
+    // Dash tables of the types seen in the last compute(), built once each.
+    std::vector<std::pair<const PlayerType*, DashDistanceTable>> dash_tables_;
     std::vector<Vector2D> path_;
     std::vector<InterceptResult> results_;
 };

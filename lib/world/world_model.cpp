@@ -111,6 +111,8 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
     const ServerParam& sp = game_.server_param;
     const PlayerType& type = selfType();
     ball_filter_.configure(sp.ball_decay, sp.ball_rand);
+    // The see of this cycle came first and has already moved the world one step.
+    const bool already_stepped = m.time == stepped_by_see_;
 
     // Which of last cycle's commands did the server carry out? Its counters tell.
     const bool kicked = m.kick_count > last_counts_[0] && last_kick_;
@@ -154,14 +156,13 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
                                                      : self_.pos,
                            AngleDeg::normalize(self_.body + (self_.side == Side::Right ? 180.0 : 0.0)),
                            0.02);
-    } else {
+    } else if (!already_stepped) {
         self_.pos += step;
         const Vector2D global_step = self_.side == Side::Right ? Vector2D(-step.x, -step.y) : step;
         localizer_.predict(global_step, step_err, turn, turn_err);
     }
     self_.pos_error = std::min(1e3, self_.pos_error + step_err);
     self_.body_error = std::min(180.0, self_.body_error + turn_err);
-    ++self_.pos_count;
     self_.stamina = m.stamina;
     self_.effort = m.effort;
     if (m.capacity) self_.capacity = *m.capacity;
@@ -179,7 +180,9 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
     if (self_.catch_ban > 0) --self_.catch_ban;
 
     // --- Ball ---
-    if (ballPlacedAtCentre(game_.mode)) {
+    if (already_stepped) {
+        // predicted when the see came
+    } else if (ballPlacedAtCentre(game_.mode)) {
         ball_filter_.reset({0.0, 0.0}, 1e-4, {0.0, 0.0}, 1e-6);
         ball_.pos_count = std::min(ball_.pos_count, 0);
     } else if (game_.mode != PlayMode::PlayOn && ball_filter_.valid()) {
@@ -202,22 +205,14 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
         // The server bounces the ball back off a player: we only know it is near us.
         ball_filter_.reset(ball_filter_.pos(), 0.25, ball_filter_.vel() * -0.1, 0.04);
     }
-    ++ball_.pos_count;
-    ++ball_.vel_count;
-    ++ball_.seen_count;
-
-    // --- Others: carried by their last velocity (players decay it by 0.4 a step). ---
-    for (PlayerObject& p : players_) {
-        if (p.pos_count < kStepCycles) p.pos += p.vel / type.player_decay;
-        ++p.pos_count;
-        ++p.vel_count;
-        ++p.body_count;
-        ++p.unum_count;
-        p.pos_var += 0.8 + p.vel.r2();
+    if (!already_stepped) {
+        ++ball_.pos_count;
+        ++ball_.vel_count;
+        ++ball_.seen_count;
+        ++self_.pos_count;
     }
-    players_.erase(std::remove_if(players_.begin(), players_.end(),
-                                  [](const PlayerObject& p) { return p.pos_count > 30; }),
-                   players_.end());
+
+    if (!already_stepped) stepPlayers();
 
     last_kick_.reset();
     last_dash_.reset();
@@ -234,6 +229,38 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
         ball_.dist_from_self = ball_.pos.dist(self_.pos);
     }
     updateLines();
+}
+
+void WorldModel::stepPlayers() {
+    // Carried by their last step (players decay their velocity by player_decay each step).
+    const double decay = selfType().player_decay;
+    for (PlayerObject& p : players_) {
+        if (p.pos_count < kStepCycles) p.pos += p.vel / decay;
+        ++p.pos_count;
+        ++p.vel_count;
+        ++p.body_count;
+        ++p.unum_count;
+        p.pos_var += 0.8 + p.vel.r2();
+    }
+    players_.erase(std::remove_if(players_.begin(), players_.end(),
+                                  [](const PlayerObject& p) { return p.pos_count > 30; }),
+                   players_.end());
+}
+
+void WorldModel::stepAheadOfSenseBody() {
+    // A see for a cycle whose sense_body has not come yet: move everything one step on what we
+    // know (our last velocity, no command effects), loosely; the sense_body will not step again.
+    const double decay = selfType().player_decay;
+    const Vector2D step = self_.vel / decay;
+    self_.pos += step;
+    const Vector2D global_step = self_.side == Side::Right ? Vector2D(-step.x, -step.y) : step;
+    localizer_.predict(global_step, 0.7, 0.0, 5.0);
+    ++self_.pos_count;
+    ball_filter_.predict();
+    ++ball_.pos_count;
+    ++ball_.vel_count;
+    ++ball_.seen_count;
+    stepPlayers();
 }
 
 void WorldModel::onCommandsSent(const std::vector<PlayerCommand>& commands) {
@@ -253,6 +280,10 @@ void WorldModel::onCommandsSent(const std::vector<PlayerCommand>& commands) {
 
 void WorldModel::onSee(const SeeMessage& m) {
     last_see_time_ = m.time;
+    if (last_sense_time_ >= 0 && m.time > last_sense_time_ && m.time != stepped_by_see_) {
+        stepAheadOfSenseBody();
+        stepped_by_see_ = m.time;
+    }
     updateSelfFromSight(m);
     updateBallFromSight(m);
     updatePlayersFromSight(m);

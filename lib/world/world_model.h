@@ -140,6 +140,8 @@ private:
     void updatePlayersFromSight(const SeeMessage& m);
     void removeGhosts(const SeeMessage& m);
     void updateLines();
+    void stepPlayers();
+    void stepAheadOfSenseBody();
     const PlayerType& selfType() const;
     bool inViewCone(const Vector2D& p, double margin_deg) const;
 
@@ -163,6 +165,7 @@ private:
     int last_sense_time_ = -1;
     bool trust_fullstate_ = false;
     int last_see_time_ = -1;
+    int stepped_by_see_ = -1;  // a see stepped the world to this cycle before its sense_body
     mutable InterceptTable intercept_;
     mutable long intercept_generation_ = -1;
     long generation_ = 0;  // bumped by every sensor update

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "agent/command_buffer.h"
+#include "protocol/command_buffer.h"
 
 namespace ss2d {
 namespace {

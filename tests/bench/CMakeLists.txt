@@ -5,3 +5,8 @@ target_link_libraries(bench_parser PRIVATE ss2d_protocol benchmark::benchmark)
 target_compile_definitions(bench_parser PRIVATE
   SS2D_TEST_DATA_DIR="${SS2D_TEST_DATA_DIR}"
   SS2D_PROTOCOL_SAMPLE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../protocol/data")
+
+# World-model update cost per cycle (mean, p99) over a recorded session.
+add_executable(bench_world bench_world.cpp)
+target_link_libraries(bench_world PRIVATE ss2d_world benchmark::benchmark)
+target_compile_definitions(bench_world PRIVATE SS2D_TEST_DATA_DIR="${SS2D_TEST_DATA_DIR}")

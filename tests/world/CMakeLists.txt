@@ -1,5 +1,6 @@
 ss2d_add_test(world_test
   SOURCES observation_test.cpp self_localizer_test.cpp ball_filter_intercept_test.cpp
+          coach_world_test.cpp world_model_test.cpp
   LIBS ss2d_world)
 
 # Accuracy against the fullstate truth of the recordings, through the wm_accuracy tool.

@@ -1,0 +1,44 @@
+// Dribble: kick the ball ahead and dash after it, toward a target at a given dash power.
+//
+// With the ball kickable and the body facing the target, one kick sends the ball so that
+// after n dashes (n from kMaxDashes down to 1) it is just in front of self again; each
+// candidate is simulated with the physics model (self must not run into the ball on the way,
+// opponents must not reach it first) and the longest one is taken. Facing away, self turns
+// if the ball stays within reach, otherwise holds it. Between the kicks (ball not kickable)
+// the dribble is an intercept of our own ball.
+#pragma once
+
+#include <optional>
+
+#include "action/action_context.h"
+#include "action/kick_table.h"
+#include "geom/vector2d.h"
+#include "physics/kick_model.h"
+#include "protocol/command_buffer.h"
+#include "world/world_model.h"
+
+namespace ss2d {
+
+struct DribblePlan {
+    enum Kind { Kick, Turn, Hold } kind = Kick;
+    KickSolution kick;  // Kick
+    int dashes = 0;     // dashes planned after the kick
+    Vector2D meet;      // where the ball is met again (Kick)
+    double moment = 0.0;  // Turn
+};
+
+struct Dribble {
+    static constexpr int kMaxDashes = 6;
+
+    const KickTable* table = nullptr;
+    Vector2D target;
+    double dash_power = 100.0;
+    double front = 0.6;  // how far ahead of the body the ball is met
+    double dir_tolerance = 12.0;
+
+    // What to do with the ball kickable now; nullopt if not kickable.
+    std::optional<DribblePlan> plan(const ActionContext& ctx) const;
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+}  // namespace ss2d

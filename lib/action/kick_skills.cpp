@@ -1,0 +1,144 @@
+#include "action/kick_skills.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "protocol/command.h"
+
+namespace ss2d {
+
+void sendKick(const KickSolution& k, CommandBuffer& commands) {
+    commands.setBody(command::kick(k.power, k.dir));
+}
+
+std::optional<KickSequence> SmartKick::plan(const ActionContext& ctx) const {
+    if (!table || !ctx.kickable()) return std::nullopt;
+    const Vector2D from = ctx.ball().pos;
+    if (from.dist2(target) < 1e-8) return std::nullopt;
+    auto seq = table->search(makeKickRequest(ctx, (target - from).th(), speed, max_kicks));
+    if (!seq || seq->speed + 1e-9 < std::min(min_speed, ctx.ballModel().speedMax())) {
+        return std::nullopt;
+    }
+    return seq;
+}
+
+bool SmartKick::execute(const WorldModel& world, CommandBuffer& commands) const {
+    const ActionContext ctx(world);
+    const auto seq = plan(ctx);
+    if (!seq) return false;
+    sendKick(seq->first, commands);
+    return true;
+}
+
+std::optional<std::pair<Vector2D, KickSolution>> HoldBall::plan(const ActionContext& ctx) const {
+    if (!table || !ctx.kickable()) return std::nullopt;
+    const KickModel& km = table->model();
+    const PlayerState& self = ctx.self();
+    const BallState& ball = ctx.ball();
+    const double rate = ctx.kickRate();
+    const double amax = km.maxAccel(rate);
+    const double bdecay = ctx.ballModel().decay();
+    const Vector2D self1 = self.pos + self.vel;
+    const Vector2D self2 = self1 + self.vel * ctx.player().decay();
+    const AngleDeg face_dir =
+        face ? (*face - self1).th() : AngleDeg(0.0);  // team frame: we attack +x
+    double best = -1e9;
+    std::optional<std::pair<Vector2D, KickSolution>> out;
+    for (const KickGridState& g : table->states()) {
+        const Vector2D p = self1 + g.rel.rotatedVector(self.body);
+        const Vector2D u = p - ball.pos;
+        if ((u - ball.vel).r() > amax || u.r() > ctx.ballModel().speedMax()) continue;
+        if (std::fabs(p.x) > ServerParam::PITCH_HALF_LENGTH - 0.2 ||
+            std::fabs(p.y) > ServerParam::PITCH_HALF_WIDTH - 0.2) {
+            continue;
+        }
+        double margin = 1e3;
+        for (const Threat& t : ctx.threats()) margin = std::min(margin, p.dist(t.pos) - t.radius);
+        // Still within reach the cycle after, if we do not kick again.
+        const Vector2D p2 = p + u * bdecay;
+        const bool stays = p2.dist(self2) < km.kickableArea() - 0.15 &&
+                           p2.dist(self2) > ctx.player().size() + ctx.ballModel().size() + 0.05;
+        const double toward = std::cos(((p - self1).th() - face_dir).radian());
+        const double score = std::min(margin, 4.0) + (stays ? 0.6 : 0.0) - 0.5 * u.r() * bdecay +
+                             0.15 * toward + 0.1 * g.rate / 0.027;
+        if (score > best) {
+            if (auto cmd = km.commandFor(ball.vel, u, self.body, rate)) {
+                best = score;
+                out = std::make_pair(p, *cmd);
+            }
+        }
+    }
+    return out;
+}
+
+bool HoldBall::execute(const WorldModel& world, CommandBuffer& commands) const {
+    const ActionContext ctx(world);
+    const auto p = plan(ctx);
+    if (!p) return false;
+    sendKick(p->second, commands);
+    return true;
+}
+
+std::optional<KickSolution> StopBall::plan(const ActionContext& ctx) {
+    if (!ctx.kickable()) return std::nullopt;
+    const KickModel& km = ctx.kick();
+    const double rate = ctx.kickRate();
+    const Vector2D v = ctx.ball().vel;
+    if (auto k = km.commandFor(v, Vector2D(), ctx.self().body, rate)) return k;
+    // Too fast to stop at once: push against it as hard as we can.
+    KickSolution k;
+    k.power = km.maxPower();
+    k.dir = ((-v).th() - ctx.self().body).degree();
+    return k;
+}
+
+bool StopBall::execute(const WorldModel& world, CommandBuffer& commands) const {
+    const ActionContext ctx(world);
+    const auto k = plan(ctx);
+    if (!k) return false;
+    sendKick(*k, commands);
+    return true;
+}
+
+std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionContext& ctx) {
+    if (!ctx.kickable()) return std::nullopt;
+    const KickModel& km = ctx.kick();
+    const double rate = ctx.kickRate();
+    const Vector2D from = ctx.ball().pos;
+    double best = -1e9;
+    std::optional<std::pair<AngleDeg, KickSolution>> out;
+    for (double d = -85.0; d <= 85.0; d += 5.0) {
+        const AngleDeg dir(d);
+        const auto s = km.maxSpeedToward(ctx.ball().vel, dir, rate);
+        if (!s || *s < 0.3) continue;
+        // Opponents near the line are likely to win it back.
+        double block = 0.0;
+        for (const Threat& t : ctx.threats()) {
+            const Vector2D rel = t.pos - from;
+            const double dist = rel.r();
+            if (dist > 35.0) continue;
+            const double off = std::fabs((rel.th() - dir).degree());
+            if (off < 25.0) block = std::max(block, (1.0 - off / 25.0) * (1.0 - dist / 35.0));
+        }
+        // Toward the touchline from near our goal is as good as forward.
+        const double score = *s * (1.0 - block) + 0.3 * std::cos(dir.radian());
+        if (score > best) {
+            const Vector2D u = Vector2D::polar2vector(std::max(0.0, *s - 1e-6), dir);
+            if (auto k = km.commandFor(ctx.ball().vel, u, ctx.self().body, rate)) {
+                best = score;
+                out = std::make_pair(dir, *k);
+            }
+        }
+    }
+    return out;
+}
+
+bool ClearBall::execute(const WorldModel& world, CommandBuffer& commands) const {
+    const ActionContext ctx(world);
+    const auto p = plan(ctx);
+    if (!p) return false;
+    sendKick(p->second, commands);
+    return true;
+}
+
+}  // namespace ss2d

@@ -1,0 +1,66 @@
+#include "action/tackle_goalie.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "action/action_context.h"
+#include "action/body_move.h"
+#include "physics/catch_model.h"
+#include "physics/tackle_model.h"
+#include "protocol/command.h"
+
+namespace ss2d {
+
+double TackleToward::probability(const WorldModel& world) {
+    if (!world.ball().known() || world.self().tackle_expires > 0) return 0.0;
+    const TackleModel tm(world.game().server_param, selfPlayerType(world));
+    return tm.successProbability(world.self().pos, AngleDeg(world.self().body), world.ball().pos);
+}
+
+bool TackleToward::execute(const WorldModel& world, CommandBuffer& commands) const {
+    if (probability(world) < min_probability) return false;
+    const double rel = (dir - AngleDeg(world.self().body)).degree();
+    commands.setBody(command::tackle(rel, foul ? std::optional<bool>(true) : std::nullopt));
+    return true;
+}
+
+bool GoalieCatch::execute(const WorldModel& world, CommandBuffer& commands) const {
+    const SelfObject& self = world.self();
+    const BallObject& ball = world.ball();
+    if (!self.goalie || self.catch_ban > 0 || !ball.known()) return false;
+    if (world.game().mode != PlayMode::PlayOn) return false;
+    const bool in_area = ball.pos.x < -ServerParam::PENALTY_AREA_X &&
+                         std::fabs(ball.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH;
+    if (!in_area) return false;
+    const CatchModel cm(world.game().server_param, selfPlayerType(world));
+    const AngleDeg body(self.body);
+    const double dir = cm.dirToward(self.pos, body, ball.pos);
+    if (cm.probability(self.pos, body, dir, ball.pos) < min_probability) return false;
+    commands.setBody(command::catchBall(dir));
+    return true;
+}
+
+Vector2D GoalieMove::guardPoint(const Vector2D& ball, double depth) {
+    const Vector2D goal(-ServerParam::PITCH_HALF_LENGTH, 0.0);
+    const Vector2D to_ball = ball - goal;
+    const double d = to_ball.r();
+    if (d < 1e-6) return goal + Vector2D(1.0, 0.0);
+    // Closer to the line when the ball is near: the angle to cover is wide anyway.
+    const double out = std::min(depth, 0.5 * d);
+    Vector2D p = goal + to_ball * (out / d);
+    p.x = std::max(p.x, -ServerParam::PITCH_HALF_LENGTH + 0.5);
+    return p;
+}
+
+bool GoalieMove::execute(const WorldModel& world, CommandBuffer& commands) const {
+    if (!world.ball().known()) return false;
+    const Vector2D target = guardPoint(world.ball().pos, depth);
+    GoToOptions o;
+    o.tolerance = tolerance;
+    o.max_power = max_power;
+    o.back_dash = true;
+    if (GoToPoint(target, o).execute(world, commands)) return true;
+    return TurnToPoint{world.ball().pos, 10.0}.execute(world, commands);
+}
+
+}  // namespace ss2d

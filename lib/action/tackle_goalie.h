@@ -1,0 +1,42 @@
+// Tackle toward a direction; the goalie's catch and positioning.
+#pragma once
+
+#include "geom/angle_deg.h"
+#include "geom/vector2d.h"
+#include "protocol/command_buffer.h"
+#include "world/world_model.h"
+
+namespace ss2d {
+
+// Tackle so the ball goes toward an absolute direction, if the success probability (tackle
+// model, ball where it is now) is at least min_probability. v19: (tackle DIR [foul]) with
+// DIR relative to the body.
+struct TackleToward {
+    AngleDeg dir;
+    double min_probability = 0.8;
+    bool foul = false;
+
+    // Success probability of a tackle now (0 when impossible or banned).
+    static double probability(const WorldModel& world);
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+// The goalie catches the ball when it is in our penalty area, the catch is allowed (play on,
+// no catch ban) and the catch model gives at least min_probability toward the ball.
+struct GoalieCatch {
+    double min_probability = 0.9;
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+// The goalie stands on the line from the goal centre to the ball, `depth` metres out (less
+// when the ball is near), faces the ball when there, and moves backward when that is faster.
+struct GoalieMove {
+    double depth = 4.0;
+    double tolerance = 0.7;
+    double max_power = 100.0;
+
+    static Vector2D guardPoint(const Vector2D& ball, double depth);
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+}  // namespace ss2d
