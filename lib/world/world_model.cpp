@@ -5,6 +5,7 @@
 
 #include "geom/angle_deg.h"
 #include "physics/kick_model.h"
+#include "physics/stamina_model.h"
 #include "protocol/markers.h"
 #include "world/observation.h"
 
@@ -163,6 +164,15 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
     }
     self_.pos_error = std::min(1e3, self_.pos_error + step_err);
     self_.body_error = std::min(180.0, self_.body_error + turn_err);
+    // sense_body reports stamina, effort and capacity; recovery is not sent, so it follows the
+    // stamina model: it only falls, when stamina drops below recover_dec_thr of the maximum.
+    {
+        const StaminaModel stamina_model(sp, type);
+        StaminaState s{m.stamina, m.effort, self_.recovery, m.capacity.value_or(self_.capacity)};
+        const double before = s.recovery;
+        stamina_model.recover(s);
+        self_.recovery = std::min(before, s.recovery);
+    }
     self_.stamina = m.stamina;
     self_.effort = m.effort;
     if (m.capacity) self_.capacity = *m.capacity;

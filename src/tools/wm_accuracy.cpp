@@ -44,7 +44,7 @@ struct Stat {
 };
 
 struct Report {
-    Stat self_pos, body_dir, self_vel, ball_pos, ball_vel, players_pos;
+    Stat self_pos, body_dir, self_vel, ball_pos, ball_vel, players_pos, recovery;
     std::map<int, Stat> ball_by_age, players_by_age;
     long identified = 0, identity_total = 0;
     long cycles = 0;
@@ -55,6 +55,7 @@ struct Report {
         ball_pos.merge(o.ball_pos);
         ball_vel.merge(o.ball_vel);
         players_pos.merge(o.players_pos);
+        recovery.merge(o.recovery);
         for (const auto& [k, s] : o.ball_by_age) ball_by_age[k].merge(s);
         for (const auto& [k, s] : o.players_by_age) players_by_age[k].merge(s);
         identified += o.identified;
@@ -139,6 +140,7 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
                         self.pos.dist(true_self), self.pos_error, self.body_error);
         }
         r.self_vel.add(self.vel.dist(wm.toTeamFrame({me->vx, me->vy})));
+        r.recovery.add(std::fabs(self.recovery - me->recovery));
 
         const Vector2D true_ball = wm.toTeamFrame({truth->ball_x, truth->ball_y});
         const Vector2D true_ball_vel = wm.toTeamFrame({truth->ball_vx, truth->ball_vy});
@@ -254,11 +256,11 @@ int main(int argc, char** argv) {
     print("total", total);
     std::printf("self_pos_mean=%.4f self_pos_p95=%.4f body_dir_mean=%.3f self_vel_mean=%.4f "
                 "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f identified=%.3f "
-                "cycles=%ld\n",
+                "recovery_mean=%.4f cycles=%ld\n",
                 total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(),
                 total.self_vel.mean(), total.ball_pos.mean(), total.ball_vel.mean(),
                 total.players_pos.mean(),
                 total.identity_total ? double(total.identified) / double(total.identity_total) : 0.0,
-                total.cycles);
+                total.recovery.mean(), total.cycles);
     return failures == 0 ? 0 : 1;
 }

@@ -43,6 +43,7 @@ TEST(WorldModelAccuracy, MeetsTheTargetsOnTheRecordings) {
     EXPECT_LE(kv["ball_vel_mean"], 0.07);
     EXPECT_LE(kv["players_pos_mean"], 0.85);
     EXPECT_GE(kv["identified"], 0.9);
+    EXPECT_LE(kv["recovery_mean"], 0.05);
 }
 
 TEST(WorldModelAccuracy, ReplayIsDeterministic) {
