@@ -32,7 +32,7 @@ done
 work="$(mktemp -d)"
 trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$work"' EXIT
 mkdir -p "$work/home" "$work/logs"
-HOME="$work/home" "$server" server::port=$port server::coach_port=$((port + 1)) \
+RCSS_CONF_DIR="$work/home" HOME="$work/home" "$server" server::port=$port server::coach_port=$((port + 1)) \
     server::olcoach_port=$((port + 2)) server::synch_mode=true server::auto_mode=true \
     server::half_time="$half_time" server::kick_off_wait=20 server::nr_extra_halfs=0 \
     server::penalty_shoot_outs=false server::fullstate_l=true server::fullstate_r=true \

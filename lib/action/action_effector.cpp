@@ -96,6 +96,7 @@ EffectPrediction predictEffect(const WorldModel& world, const CommandBuffer& com
     return predictEffect(world, parsePlayerCommands(commands.compose()));
 }
 
-EffectPrediction predictIdle(const WorldModel& world) { return predictEffect(world, {}); }
+EffectPrediction predictIdle(const WorldModel& world) { return predictEffect(world, std::vector<PlayerCommand>{});
+}
 
 }  // namespace ss2d

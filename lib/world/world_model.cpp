@@ -195,6 +195,9 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
     } else if (ballPlacedAtCentre(game_.mode)) {
         ball_filter_.reset({0.0, 0.0}, 1e-4, {0.0, 0.0}, 1e-6);
         ball_.pos_count = std::min(ball_.pos_count, 0);
+    } else if (const auto spot = refereeBallSpot(); spot && game_.mode != last_mode_) {
+        // The referee puts the ball on a known spot for corners and goal kicks.
+        ball_filter_.reset(*spot, 0.01, {0.0, 0.0}, 1e-6);
     } else if (game_.mode != PlayMode::PlayOn && ball_filter_.valid()) {
         // Set plays: the ball lies still where the referee put it.
         ball_filter_.reset(ball_filter_.pos(), std::pow(ball_filter_.posStdDev(), 2), {0.0, 0.0}, 1e-6);
@@ -223,6 +226,7 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
     }
 
     if (!already_stepped) stepPlayers();
+    last_mode_ = game_.mode;
 
     last_kick_.reset();
     last_dash_.reset();
@@ -239,6 +243,59 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
         ball_.dist_from_self = ball_.pos.dist(self_.pos);
     }
     updateLines();
+}
+
+std::optional<Vector2D> WorldModel::refereeBallSpot() const {
+    const ServerParam& sp = game_.server_param;
+    const PlayMode m = game_.mode;
+    const bool ours = playModeSide(m) == self_.side;
+    // Which side of the field: where the ball was last believed to be.
+    const double y_sign = ball_filter_.valid() && ball_filter_.pos().y < 0.0 ? -1.0 : 1.0;
+    if (m == PlayMode::CornerKickLeft || m == PlayMode::CornerKickRight) {
+        const double x = (ours ? 1.0 : -1.0) * (ServerParam::PITCH_HALF_LENGTH - sp.ckick_margin);
+        return Vector2D(x, y_sign * (ServerParam::PITCH_HALF_WIDTH - sp.ckick_margin));
+    }
+    if (m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight) {
+        const double x = (ours ? -1.0 : 1.0) * ServerParam::GOAL_AREA_X;
+        return Vector2D(x, y_sign * ServerParam::GOAL_AREA_HALF_WIDTH);
+    }
+    return std::nullopt;
+}
+
+void WorldModel::onHeardBall(const Vector2D& pos, const Vector2D& vel, int age) {
+    // A teammate's report beats our own only when ours is older.
+    if (ball_.pos_count <= age && ball_filter_.valid()) return;
+    BallState s{pos, vel};
+    const BallModel model(game_.server_param);
+    for (int i = 0; i < age; ++i) s = model.step(s);
+    ball_filter_.reset(s.pos, 0.25 + 0.1 * age, s.vel, 0.01 + 0.01 * age);
+    ball_.pos = s.pos;
+    ball_.vel = s.vel;
+    ball_.pos_count = age;
+    ball_.vel_count = age;
+    ball_.dist_from_self = ball_.pos.dist(self_.pos);
+}
+
+void WorldModel::onHeardPlayer(Side side, int unum, const Vector2D& pos, int age) {
+    if (unum < 1 || unum > 11 || (side == self_.side && unum == self_.unum)) return;
+    for (PlayerObject& p : players_) {
+        if (p.side == side && p.unum == unum) {
+            if (p.pos_count > age) {
+                p.pos = pos;
+                p.pos_count = age;
+                p.pos_var = 0.25 + 0.1 * age;
+            }
+            return;
+        }
+    }
+    PlayerObject p;
+    p.side = side;
+    p.unum = unum;
+    p.pos = pos;
+    p.pos_count = age;
+    p.pos_var = 0.25 + 0.1 * age;
+    p.unum_count = age;
+    players_.push_back(p);
 }
 
 void WorldModel::stepPlayers() {

@@ -129,6 +129,9 @@ public:
 
     // Hook for team communication: decoded messages land here (format comes later).
     void onTeammateSaid(int unum, double dir, std::string_view text);
+    // Facts a teammate told us, `age` cycles old; they replace only older knowledge of ours.
+    void onHeardBall(const Vector2D& pos, const Vector2D& vel, int age);
+    void onHeardPlayer(Side side, int unum, const Vector2D& pos, int age);
 
     // Team frame <-> server frame.
     Vector2D toTeamFrame(const Vector2D& global) const;
@@ -141,6 +144,7 @@ private:
     void removeGhosts(const SeeMessage& m);
     void updateLines();
     void stepPlayers();
+    std::optional<Vector2D> refereeBallSpot() const;
     void stepAheadOfSenseBody();
     const PlayerType& selfType() const;
     bool inViewCone(const Vector2D& p, double margin_deg) const;
@@ -165,7 +169,8 @@ private:
     int last_sense_time_ = -1;
     bool trust_fullstate_ = false;
     int last_see_time_ = -1;
-    int stepped_by_see_ = -1;  // a see stepped the world to this cycle before its sense_body
+    int stepped_by_see_ = -1;
+    PlayMode last_mode_ = PlayMode::BeforeKickOff;  // a see stepped the world to this cycle before its sense_body
     mutable InterceptTable intercept_;
     mutable long intercept_generation_ = -1;
     long generation_ = 0;  // bumped by every sensor update

@@ -248,6 +248,33 @@ class _Game:
         time.sleep(1.0)
         alive_at_start = {who: set(pids_with_token("%s-%s" % (self.spec.token, who)))
                           for who in self.teams}
+
+        def look_for_faults() -> None:
+            nonlocal suspect, suspect_since
+            if suspect_since is not None:
+                return
+            st = self.watcher.state
+            if st.early_departures:
+                team, _, line = st.early_departures[0]
+                who = self.who_is(team)
+                suspect = ((who or "unknown") + "_crashed",
+                           "%s left during the game: %s" % (who or team, line))
+                suspect_since = time.monotonic()
+                return
+            for who, proc in self.teams.items():
+                rc = proc.poll()
+                gone = sorted(p for p in alive_at_start[who] if not pid_alive(p))
+                if rc is not None and rc != 0:
+                    suspect = (who + "_crashed",
+                               "%s script exited rc=%d during the game" % (who, rc))
+                elif gone:
+                    suspect = (who + "_crashed", "%s process(es) %s ended during the game%s"
+                               % (who, ",".join(map(str, gone)), self.missed_note()))
+                else:
+                    continue
+                suspect_since = time.monotonic()
+                return
+
         while True:
             self.pump()
             st = self.watcher.state
@@ -256,24 +283,8 @@ class _Game:
                 break
             if self.interrupted():
                 return
-            if suspect_since is None and not st.game_over:
-                if st.early_departures:
-                    team, _, line = st.early_departures[0]
-                    who = self.who_is(team)
-                    suspect = ((who or "unknown") + "_crashed",
-                               "%s left during the game: %s" % (who or team, line))
-                    suspect_since = time.monotonic()
-                for who, proc in self.teams.items():
-                    rc = proc.poll()
-                    if suspect_since is None and rc is not None and rc != 0:
-                        suspect = (who + "_crashed",
-                                   "%s script exited rc=%d during the game" % (who, rc))
-                        suspect_since = time.monotonic()
-                    gone = sorted(p for p in alive_at_start[who] if not pid_alive(p))
-                    if suspect_since is None and gone:
-                        suspect = (who + "_crashed", "%s process(es) %s ended during the game%s"
-                                   % (who, ",".join(map(str, gone)), self.missed_note()))
-                        suspect_since = time.monotonic()
+            # Also after the end: a fast game may be over before this loop first looks.
+            look_for_faults()
             if suspect_since is not None and not st.game_over and \
                     time.monotonic() - suspect_since > FAULT_GRACE:
                 self.fail(*suspect)
@@ -287,6 +298,8 @@ class _Game:
                 self.fail("timeout", "game still running after %.0f s" % self.spec.game_timeout)
                 return
             time.sleep(0.2)
+        if self.watcher.state.game_over:
+            look_for_faults()  # the text log tells whether that was before time_over
         # The server exited with the fault still unexplained by the end of the game.
         if suspect_since is not None and not self.watcher.state.game_over:
             self.fail(*suspect)

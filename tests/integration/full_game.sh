@@ -23,7 +23,7 @@ trap cleanup EXIT
 mkdir -p "$work/home"
 
 start=$(date +%s)
-HOME="$work/home" "$server" server::port=$port server::coach_port=$((port + 1)) \
+RCSS_CONF_DIR="$work/home" HOME="$work/home" "$server" server::port=$port server::coach_port=$((port + 1)) \
     server::olcoach_port=$((port + 2)) server::synch_mode=true server::auto_mode=true \
     server::half_time="$half_time" server::nr_extra_halfs=0 server::penalty_shoot_outs=false \
     server::game_log_dir="$work" server::text_log_dir="$work" server::keepaway_log_dir="$work" \

@@ -1,0 +1,133 @@
+#include "action/neck_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "action/action_effector.h"
+#include "protocol/command.h"
+
+namespace ss2d {
+
+double viewHalfWidth(ViewWidth w) {
+    switch (w) {
+        case ViewWidth::Narrow: return 30.0;
+        case ViewWidth::Normal: return 60.0;
+        case ViewWidth::Wide: return 90.0;
+    }
+    return 60.0;
+}
+
+namespace {
+
+// Body and position next cycle, with this cycle's body command but no neck command.
+EffectPrediction bodyNext(const WorldModel& world, const CommandBuffer& commands) {
+    CommandBuffer body_only;
+    body_only.setBody(commands.body());
+    return predictEffect(world, body_only);
+}
+
+// The width that will be in effect next cycle (a change_view in the buffer counts).
+ViewWidth nextWidth(const WorldModel& world, const CommandBuffer& commands) {
+    for (const PlayerCommand& c : parsePlayerCommands(commands.view())) {
+        if (const auto* v = std::get_if<ChangeViewCommand>(&c)) return v->width;
+    }
+    return world.self().view_width;
+}
+
+void setNeckTo(const WorldModel& world, double target_neck, CommandBuffer& commands) {
+    const ServerParam& sp = world.game().server_param;
+    const double neck = std::clamp(target_neck, sp.minneckang, sp.maxneckang);
+    commands.setNeck(command::turnNeck(neck - world.self().neck));
+}
+
+}  // namespace
+
+bool NeckToPoint::execute(const WorldModel& world, CommandBuffer& commands) const {
+    const ServerParam& sp = world.game().server_param;
+    const EffectPrediction next = bodyNext(world, commands);
+    const double rel = ((point - next.self.pos).th() - next.self.body).degree();
+    const double neck = std::clamp(rel, sp.minneckang, sp.maxneckang);
+    setNeckTo(world, neck, commands);
+    return std::fabs(rel - neck) < viewHalfWidth(nextWidth(world, commands));
+}
+
+bool NeckToBall::execute(const WorldModel& world, CommandBuffer& commands) const {
+    if (!world.ball().known()) return false;
+    const EffectPrediction next = predictEffect(world, commands);
+    return NeckToPoint{next.ball.pos}.execute(world, commands);
+}
+
+bool NeckScan::execute(const WorldModel& world, CommandBuffer& commands) const {
+    const ServerParam& sp = world.game().server_param;
+    const double width = 2.0 * viewHalfWidth(nextWidth(world, commands));
+    const double neck = world.self().neck;
+    // Move a view width on; at the end, start again from the other limit.
+    double next = neck + width * 0.9;
+    if (neck >= sp.maxneckang - 1.0) next = sp.minneckang;
+    setNeckTo(world, next, commands);
+    return true;
+}
+
+bool NeckBallAndPlayers::execute(const WorldModel& world, CommandBuffer& commands) const {
+    const BallObject& ball = world.ball();
+    if (!ball.known()) return NeckScan{}.execute(world, commands);
+    const ServerParam& sp = world.game().server_param;
+    const EffectPrediction next = predictEffect(world, commands);
+    const double half = viewHalfWidth(nextWidth(world, commands));
+    const Vector2D me = next.self.pos;
+    const AngleDeg body = next.self.body;
+    const double ball_rel = ((next.ball.pos - me).th() - body).degree();
+    const double ball_dist = next.ball.pos.dist(me);
+    double best_score = -1.0;
+    double best_neck = 0.0;
+    bool found = false;
+    for (double neck = sp.minneckang; neck <= sp.maxneckang + 1e-9; neck += 5.0) {
+        // The ball stays in view (a ball very near is felt anyway within visible_distance).
+        if (ball_dist > sp.visible_distance &&
+            std::fabs(AngleDeg::normalize(ball_rel - neck)) > half - ball_margin) {
+            continue;
+        }
+        double score = 0.0;
+        for (const PlayerObject& p : world.players()) {
+            const double rel = ((p.pos - me).th() - body).degree();
+            if (std::fabs(AngleDeg::normalize(rel - neck)) > half - 3.0) continue;
+            const double d = p.pos.dist(me);
+            if (d > 50.0) continue;
+            const double stale = std::min(p.pos_count, 10);
+            score += stale / (1.0 + p.dist_from_ball / 10.0) / (1.0 + d / 30.0);
+        }
+        // Ties: keep the ball near the middle of the view.
+        score -= 1e-3 * std::fabs(AngleDeg::normalize(ball_rel - neck));
+        if (!found || score > best_score) {
+            best_score = score;
+            best_neck = neck;
+            found = true;
+        }
+    }
+    if (!found) return NeckToBall{}.execute(world, commands);
+    setNeckTo(world, best_neck, commands);
+    return true;
+}
+
+ViewWidth chooseViewWidth(const WorldModel& world) {
+    const BallObject& ball = world.ball();
+    if (!ball.known() || ball.seen_count > 5) return ViewWidth::Wide;
+    if (world.game().mode != PlayMode::PlayOn) {
+        return ball.dist_from_self < 20.0 ? ViewWidth::Normal : ViewWidth::Wide;
+    }
+    const int mine = world.selfInterceptCycle();
+    const InterceptResult* opp = world.fastestOpponent();
+    const bool contested = mine <= 3 || (opp && opp->cycle <= 3 && ball.dist_from_self < 25.0);
+    if (ball.dist_from_self < 15.0 || contested) return ViewWidth::Narrow;
+    if (ball.dist_from_self < 40.0) return ViewWidth::Normal;
+    return ViewWidth::Wide;
+}
+
+bool ChangeView::execute(const WorldModel& world, CommandBuffer& commands) const {
+    const ViewWidth w = chooseViewWidth(world);
+    if (w == world.self().view_width) return false;
+    commands.setView(command::changeView(w));
+    return true;
+}
+
+}  // namespace ss2d

@@ -1,0 +1,53 @@
+// Neck and view control. The neck is set after the body command of the cycle: every neck
+// skill reads the buffer's body command through the action effector, so it aims from where
+// self will be and how the body will face next cycle. The neck angle is relative to the body
+// and limited to [minneckang, maxneckang]; what is seen spans the view width around it.
+#pragma once
+
+#include "geom/angle_deg.h"
+#include "geom/vector2d.h"
+#include "protocol/command_buffer.h"
+#include "protocol/messages.h"
+#include "world/world_model.h"
+
+namespace ss2d {
+
+// Half of the view cone of a view width, in degrees.
+double viewHalfWidth(ViewWidth w);
+
+// Turn the neck toward a point (as far as the neck reaches). Returns true when the point
+// will be within the view cone next cycle.
+struct NeckToPoint {
+    Vector2D point;
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+// Turn the neck toward where the ball will be next cycle.
+struct NeckToBall {
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+// Sweep: each call moves the view one width on, back to the other end at the neck's limit.
+struct NeckScan {
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+// Keep the ball in view and, within that, look where the most relevant players are stale:
+// the score of a neck angle sums, over the players its cone covers, how many cycles they
+// have not been seen (capped) weighted by their closeness to the ball and to self.
+// Falls back to NeckToBall when no angle keeps the ball in view, to NeckScan without a ball.
+struct NeckBallAndPlayers {
+    double ball_margin = 8.0;  // degrees inside the cone edge for the ball
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+// View width for the play: narrow when the ball is close or about to be fought for (a see
+// every cycle with synch see), normal at mid range, wide when the ball is far or lost.
+ViewWidth chooseViewWidth(const WorldModel& world);
+
+// Sends change_view when the chosen width differs from the current one.
+struct ChangeView {
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+}  // namespace ss2d
