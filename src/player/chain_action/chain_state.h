@@ -1,0 +1,52 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "geom/vector2d.h"
+#include "param/player_type.h"
+#include "param/server_param.h"
+
+namespace ss2d::chain {
+
+// A player as the chain-action planner sees him: where he is (or will be) and how fast he can
+// get elsewhere. Everything in our team's frame (we attack +x).
+struct Player {
+    int unum = 0;
+    Vector2D pos;
+    const PlayerType* type = nullptr;
+    bool goalie = false;
+    int pos_count = 0;  // staleness of the position, cycles
+};
+
+// A predicted state: who holds the ball where, after how many cycles, and where everyone is.
+struct State {
+    Vector2D ball;
+    int holder = 0;  // our uniform number holding (or about to control) the ball; 0 = nobody
+    int time = 0;    // cycles from now
+    std::vector<Player> ours;
+    std::vector<Player> theirs;
+
+    const Player* teammate(int unum) const {
+        for (const Player& p : ours) {
+            if (p.unum == unum) return &p;
+        }
+        return nullptr;
+    }
+};
+
+enum class Kind { Pass, LeadPass, ThroughPass, Dribble, Shoot, Hold, Clear };
+std::string kindName(Kind k);
+
+// One step of a plan: what the holder does, and what the planner expects of it.
+struct Action {
+    Kind kind = Kind::Hold;
+    int from = 0;          // the holder
+    int to = 0;            // the receiver (passes), else the holder
+    Vector2D target;       // where the ball goes (receive point, dribble end, goal point)
+    double first_speed = 0.0;  // ball speed right after the kick (0 for hold)
+    int duration = 0;      // cycles until the receiver controls the ball
+    int safety_margin = 0; // cycles the fastest opponent arrives after (≥ 1 to be generated)
+};
+
+}  // namespace ss2d::chain

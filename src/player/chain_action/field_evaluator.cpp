@@ -1,0 +1,31 @@
+#include "chain_action/field_evaluator.h"
+
+#include <algorithm>
+
+namespace ss2d::chain {
+
+double FieldEvaluator::offensiveRisk(const State& s, const Context& ctx) const {
+    int fastest = 1000;
+    for (const Player& o : s.theirs) {
+        fastest = std::min(fastest, ctx.reachCycles(o, s.ball) - std::min(o.pos_count, 3));
+    }
+    fastest = std::max(fastest, 0);
+    return fastest < static_cast<int>(w_.ore.size()) ? w_.ore[static_cast<std::size_t>(fastest)]
+                                                     : 0.0;
+}
+
+double FieldEvaluator::evaluate(const State& s, const std::vector<Action>& path,
+                                const Context& ctx) const {
+    const bool shot = !path.empty() && path.back().kind == Kind::Shoot;
+    if (shot) return w_.shoot_value + path.back().safety_margin - w_.per_action * path.size();
+    const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
+    double v = s.ball.x + std::max(0.0, w_.goal_bonus_radius - s.ball.dist(goal));
+    if (s.holder == 0) {
+        v -= w_.lost_ball_penalty;
+    } else {
+        v -= offensiveRisk(s, ctx);
+    }
+    return v - w_.per_action * static_cast<double>(path.size());
+}
+
+}  // namespace ss2d::chain

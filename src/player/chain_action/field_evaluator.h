@@ -1,0 +1,36 @@
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "chain_action/generators.h"
+
+namespace ss2d::chain {
+
+// Scores a predicted state. The agent2d-style base: the ball's x plus a bonus for being near the
+// opponent goal. Cyrus2D's Offensive Risk Evaluation (ORE) subtracts a penalty indexed by the
+// cycles the fastest opponent needs to reach the ball holder: the nearer, the riskier (seven
+// descending values; beyond them no penalty). A shot that no one can stop is worth most.
+class FieldEvaluator {
+public:
+    struct Weights {
+        double goal_bonus_radius = 40.0;  // metres from the goal where the bonus starts
+        std::array<double, 7> ore = {30.0, 22.0, 15.0, 10.0, 6.0, 3.0, 1.0};
+        double shoot_value = 1000.0;
+        double lost_ball_penalty = 30.0;  // a clear or a loose ball
+        double per_action = 0.5;          // prefer shorter plans
+    };
+
+    FieldEvaluator() = default;
+    explicit FieldEvaluator(Weights w) : w_(w) {}
+
+    double evaluate(const State& s, const std::vector<Action>& path, const Context& ctx) const;
+    // The ORE term alone (how many cycles the nearest opponent needs, mapped to a penalty).
+    double offensiveRisk(const State& s, const Context& ctx) const;
+    const Weights& weights() const { return w_; }
+
+private:
+    Weights w_;
+};
+
+}  // namespace ss2d::chain

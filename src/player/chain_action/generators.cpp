@@ -1,0 +1,240 @@
+#include "chain_action/generators.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "geom/angle_deg.h"
+
+namespace ss2d::chain {
+
+namespace {
+
+constexpr int kNever = 1000;
+constexpr double kMaxKickSpeed = 2.7;     // one strong kick, a little under ball_speed_max
+constexpr double kMaxArrivalSpeed = 1.8;  // faster than this is hard to control
+constexpr double kDribbleSpeed = 0.7;     // m per cycle with the ball (the Cyrus2D figure)
+
+bool inField(const Vector2D& p, double margin = 1.0) {
+    return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH - margin &&
+           std::fabs(p.y) < ServerParam::PITCH_HALF_WIDTH - margin;
+}
+
+// Opponents close in on the new ball position while the action runs.
+std::vector<Player> advanceOpponents(const std::vector<Player>& theirs, const Vector2D& ball,
+                                     int cycles) {
+    std::vector<Player> out = theirs;
+    for (Player& o : out) {
+        const Vector2D to = ball - o.pos;
+        const double step = std::min(0.6 * cycles, std::max(0.0, to.r() - 1.0));
+        if (to.r() > 1e-6) o.pos += to * (step / to.r());
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string kindName(Kind k) {
+    switch (k) {
+        case Kind::Pass: return "pass";
+        case Kind::LeadPass: return "lead_pass";
+        case Kind::ThroughPass: return "through_pass";
+        case Kind::Dribble: return "dribble";
+        case Kind::Shoot: return "shoot";
+        case Kind::Hold: return "hold";
+        case Kind::Clear: return "clear";
+    }
+    return "?";
+}
+
+Context::Context(const ServerParam& sp) : sp_(sp), ball_(sp) {}
+
+int Context::reachCycles(const Player& p, const Vector2D& target) const {
+    static thread_local std::map<const PlayerType*, DashDistanceTable> tables;
+    const PlayerType* type = p.type;
+    if (!type) return kNever;
+    auto it = tables.find(type);
+    if (it == tables.end()) it = tables.emplace(type, type->dashDistanceTable(sp_)).first;
+    double reach = type->kickableArea(sp_);
+    // A goalie in his own penalty area can catch a little further.
+    if (p.goalie && p.pos.x > ServerParam::PENALTY_AREA_X &&
+        std::fabs(p.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH) {
+        reach = std::max(reach, type->reliableCatchableArea(sp_));
+    }
+    const double dist = p.pos.dist(target) - reach;
+    if (dist <= 0.0) return 0;
+    const int dashes = it->second.cyclesToCover(dist);
+    if (dashes == DashDistanceTable::kNever) return kNever;
+    return dashes + (dist > 1.0 ? 1 : 0);  // most of the time one turn first
+}
+
+int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D& to,
+                           double first_speed, int steps) const {
+    const Vector2D dir = (to - from).r() > 1e-9 ? (to - from) / (to - from).r() : Vector2D(1, 0);
+    const double len = from.dist(to);
+    int first = kNever;
+    for (const Player& o : s.theirs) {
+        // Far from the whole path: skip early (a player covers about 1 m per cycle).
+        const Vector2D rel = o.pos - from;
+        const double along = std::clamp(rel.innerProduct(dir), 0.0, len);
+        const double off = (from + dir * along).dist(o.pos);
+        if (off > steps * 1.05 + 3.0) continue;
+        const int credit = std::min(o.pos_count, 3);
+        for (int k = 1; k <= steps && k < first; ++k) {
+            const Vector2D b = from + dir * std::min(len, ball_.distanceAfter(first_speed, k));
+            if (reachCycles(o, b) - credit <= k) {
+                first = k;
+                break;
+            }
+        }
+    }
+    return first;
+}
+
+void PassGenerator::generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const {
+    const BallModel& ball = ctx.ball();
+    for (const Player& r : s.ours) {
+        if (r.unum == s.holder || r.pos_count > 5) continue;
+        struct Point {
+            Vector2D pos;
+            Kind kind;
+        };
+        std::vector<Point> points{{r.pos, Kind::Pass}};
+        for (double ang : {-45.0, 0.0, 45.0}) {
+            for (double d : {3.0, 6.0}) {
+                points.push_back({r.pos + Vector2D::polar2vector(d, AngleDeg(ang)), Kind::LeadPass});
+            }
+        }
+        points.push_back({r.pos + Vector2D(12.0, 0.0), Kind::ThroughPass});
+        for (const Point& pt : points) {
+            if (!inField(pt.pos, 2.0)) continue;
+            const double dist = s.ball.dist(pt.pos);
+            if (dist < 3.0 || dist > 40.0) continue;
+            const int receiver = ctx.reachCycles(r, pt.pos);
+            // The fastest pass first: no sooner than the kick allows or the receiver arrives.
+            const int fastest = ball.cyclesToTravel(kMaxKickSpeed, dist);
+            if (fastest == BallModel::kNever) continue;
+            const int first_n = std::max({receiver, fastest, 1});
+            for (int n = first_n; n <= first_n + 6; ++n) {
+                const auto v0 = ball.firstSpeedFor(dist, n);
+                if (!v0 || *v0 > kMaxKickSpeed) continue;
+                if (*v0 * ball.decayPow(n) > kMaxArrivalSpeed) continue;
+                const int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n);
+                if (opp <= n) break;  // slower passes only get worse
+                Candidate c;
+                c.action = {pt.kind, s.holder, r.unum, pt.pos, *v0, n + 1, opp - n};
+                c.result = s;
+                c.result.ball = pt.pos;
+                c.result.holder = r.unum;
+                c.result.time = s.time + n + 1;
+                for (Player& p : c.result.ours) {
+                    if (p.unum == r.unum) p.pos = pt.pos;
+                }
+                c.result.theirs = advanceOpponents(s.theirs, pt.pos, n + 1);
+                out.push_back(std::move(c));
+                break;
+            }
+        }
+    }
+}
+
+void DribbleGenerator::generate(const State& s, const Context& ctx,
+                                std::vector<Candidate>& out) const {
+    const Player* me = s.teammate(s.holder);
+    if (!me) return;
+    for (double ang = -120.0; ang <= 120.0; ang += 30.0) {
+        for (double len : {3.0, 6.0}) {
+            const Vector2D target = s.ball + Vector2D::polar2vector(len, AngleDeg(ang));
+            if (!inField(target, 1.5)) continue;
+            const int n = static_cast<int>(std::ceil(len / kDribbleSpeed));
+            // The ball stays near the dribbler: opponents must not reach any point on the way
+            // before him (a cycle of slack for the kicks).
+            bool safe = true;
+            int margin = kNever;
+            for (int k = 1; k <= n && safe; ++k) {
+                const Vector2D b = s.ball + Vector2D::polar2vector(len * k / n, AngleDeg(ang));
+                for (const Player& o : s.theirs) {
+                    const int reach = ctx.reachCycles(o, b) - std::min(o.pos_count, 3);
+                    if (reach <= k + 1) {
+                        safe = false;
+                        break;
+                    }
+                    margin = std::min(margin, reach - k);
+                }
+            }
+            if (!safe) continue;
+            Candidate c;
+            c.action = {Kind::Dribble, s.holder, s.holder, target, kDribbleSpeed, n, margin};
+            c.result = s;
+            c.result.ball = target;
+            c.result.time = s.time + n;
+            for (Player& p : c.result.ours) {
+                if (p.unum == s.holder) p.pos = target;
+            }
+            c.result.theirs = advanceOpponents(s.theirs, target, n);
+            out.push_back(std::move(c));
+        }
+    }
+}
+
+void ShootGenerator::generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const {
+    const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
+    if (s.ball.dist(goal) > 28.0) return;
+    const double half = ctx.sp().goal_width * 0.5 - 0.7;
+    const BallModel& ball = ctx.ball();
+    for (double y = -half; y <= half + 1e-9; y += half / 3.0) {
+        const Vector2D target(ServerParam::PITCH_HALF_LENGTH + 0.5, y);
+        const double dist = s.ball.dist(target);
+        const int n = ball.cyclesToTravel(kMaxKickSpeed + 0.3, dist);
+        if (n == BallModel::kNever) continue;
+        const int opp = ctx.opponentReach(s, s.ball, target, kMaxKickSpeed + 0.3, n);
+        if (opp <= n) continue;
+        Candidate c;
+        c.action = {Kind::Shoot, s.holder, 0, target, kMaxKickSpeed + 0.3, n, opp - n};
+        c.result = s;
+        c.result.ball = target;
+        c.result.holder = 0;
+        c.result.time = s.time + n;
+        out.push_back(std::move(c));
+    }
+}
+
+void HoldGenerator::generate(const State& s, const Context&, std::vector<Candidate>& out) const {
+    Candidate c;
+    c.action = {Kind::Hold, s.holder, s.holder, s.ball, 0.0, 1, 0};
+    c.result = s;
+    c.result.time = s.time + 1;
+    c.result.theirs = advanceOpponents(s.theirs, s.ball, 1);
+    out.push_back(std::move(c));
+}
+
+void ClearGenerator::generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const {
+    // Only under pressure: an opponent gets to the ball within two cycles.
+    bool pressed = false;
+    for (const Player& o : s.theirs) pressed = pressed || ctx.reachCycles(o, s.ball) <= 2;
+    if (!pressed) return;
+    for (double ang : {-50.0, -25.0, 0.0, 25.0, 50.0}) {
+        Vector2D target = s.ball + Vector2D::polar2vector(35.0, AngleDeg(ang));
+        target.x = std::clamp(target.x, -50.0, 50.0);
+        target.y = std::clamp(target.y, -32.0, 32.0);
+        Candidate c;
+        c.action = {Kind::Clear, s.holder, 0, target, kMaxKickSpeed, 20, 0};
+        c.result = s;
+        c.result.ball = target;
+        c.result.holder = 0;
+        c.result.time = s.time + 20;
+        out.push_back(std::move(c));
+    }
+}
+
+std::vector<std::unique_ptr<Generator>> defaultGenerators() {
+    std::vector<std::unique_ptr<Generator>> g;
+    g.push_back(std::make_unique<PassGenerator>());
+    g.push_back(std::make_unique<DribbleGenerator>());
+    g.push_back(std::make_unique<ShootGenerator>());
+    g.push_back(std::make_unique<HoldGenerator>());
+    g.push_back(std::make_unique<ClearGenerator>());
+    return g;
+}
+
+}  // namespace ss2d::chain

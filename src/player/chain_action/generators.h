@@ -1,0 +1,87 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "chain_action/chain_state.h"
+#include "physics/ball_model.h"
+
+namespace ss2d::chain {
+
+struct Candidate {
+    Action action;
+    State result;
+};
+
+// What every generator may use: parameters, the ball model, and the reach test.
+class Context {
+public:
+    explicit Context(const ServerParam& sp);
+
+    const ServerParam& sp() const { return sp_; }
+    const BallModel& ball() const { return ball_; }
+    // Cycles for `p` to get within his kickable area of `target` (dash table, one turn when
+    // far); staleness credited to opponents by the caller.
+    int reachCycles(const Player& p, const Vector2D& target) const;
+    // The first cycle at which some opponent can reach the ball travelling from `from` with
+    // `first_speed` toward `to` (checked at every cycle up to `steps`), or a large number.
+    // `margin_dist` extends opponents' reach (uncertainty of their positions).
+    int opponentReach(const State& s, const Vector2D& from, const Vector2D& to, double first_speed,
+                      int steps) const;
+
+private:
+    ServerParam sp_;
+    BallModel ball_;
+};
+
+// An action generator proposes actions for the holder in state `s` and predicts their
+// outcome. Add a generator by deriving from this and registering it with the search.
+class Generator {
+public:
+    virtual ~Generator() = default;
+    virtual const char* name() const = 0;
+    virtual void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const = 0;
+};
+
+// Passes to each teammate: direct (to his feet), lead (ahead of him, toward goal), through (into
+// space behind the defence). The ball's first speed makes it arrive slow enough to control; a
+// pass is kept only if every opponent arrives later than the receiver on every cycle of the
+// ball's path.
+class PassGenerator final : public Generator {
+public:
+    const char* name() const override { return "pass"; }
+    void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
+};
+
+// Short dribbles: the holder pushes the ball ahead and runs after it, in several directions.
+class DribbleGenerator final : public Generator {
+public:
+    const char* name() const override { return "dribble"; }
+    void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
+};
+
+// Shots at points along the goal mouth, at full speed, that no opponent (goalie included)
+// reaches before the ball crosses the line.
+class ShootGenerator final : public Generator {
+public:
+    const char* name() const override { return "shoot"; }
+    void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
+};
+
+// Keep the ball where it is (a plan may end here).
+class HoldGenerator final : public Generator {
+public:
+    const char* name() const override { return "hold"; }
+    void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
+};
+
+// Kick it long and wide, away from our goal: the last resort under pressure.
+class ClearGenerator final : public Generator {
+public:
+    const char* name() const override { return "clear"; }
+    void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
+};
+
+std::vector<std::unique_ptr<Generator>> defaultGenerators();
+
+}  // namespace ss2d::chain

@@ -1,0 +1,12 @@
+#pragma once
+
+#include "chain_action/chain_state.h"
+#include "world/world_model.h"
+
+namespace ss2d::chain {
+
+// The planner's root state from the world model: the ball, us as the holder, the teammates and
+// opponents the model has seen recently.
+State rootState(const WorldModel& wm, int max_pos_count = 10);
+
+}  // namespace ss2d::chain

@@ -1,0 +1,124 @@
+// The chain-action planner on hand-built states.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "chain_action/chain_search.h"
+#include "chain_action/field_evaluator.h"
+#include "chain_action/generators.h"
+
+namespace ss2d::chain {
+namespace {
+
+struct Fixture {
+    ServerParam sp;
+    PlayerType type = PlayerType::makeDefault(sp);
+    Context ctx{sp};
+    Player mate(int unum, double x, double y) { return {unum, {x, y}, &type, false, 0}; }
+    Player opp(int unum, double x, double y, bool goalie = false) {
+        return {unum, {x, y}, &type, goalie, 0};
+    }
+    State holding(double x, double y) {
+        State s;
+        s.ball = {x + 0.5, y};
+        s.holder = 7;
+        s.ours.push_back(mate(7, x, y));
+        return s;
+    }
+};
+
+template <class G>
+std::vector<Candidate> run(const State& s, const Context& ctx) {
+    std::vector<Candidate> out;
+    G().generate(s, ctx, out);
+    return out;
+}
+
+TEST(PassGenerator, AnOpenTeammateGetsAPassThatArrivesInTime) {
+    Fixture f;
+    State s = f.holding(0.0, 0.0);
+    s.ours.push_back(f.mate(9, 15.0, 0.0));
+    const auto passes = run<PassGenerator>(s, f.ctx);
+    const Candidate* direct = nullptr;
+    for (const auto& c : passes) {
+        if (c.action.kind == Kind::Pass && c.action.to == 9) direct = &c;
+    }
+    ASSERT_NE(direct, nullptr);
+    // The ball model agrees: the first speed covers the distance in the planned cycles.
+    const double dist = s.ball.dist({15.0, 0.0});
+    const int n = direct->action.duration - 1;
+    EXPECT_NEAR(f.ctx.ball().distanceAfter(direct->action.first_speed, n), dist, 1e-6);
+    EXPECT_LE(direct->action.first_speed, 2.7);
+    EXPECT_LE(direct->action.first_speed * f.ctx.ball().decayPow(n), 1.8 + 1e-9);
+    EXPECT_EQ(direct->result.holder, 9);
+}
+
+TEST(PassGenerator, AnOpponentOnTheLineBlocksTheDirectPass) {
+    Fixture f;
+    State s = f.holding(0.0, 0.0);
+    s.ours.push_back(f.mate(9, 15.0, 0.0));
+    s.theirs.push_back(f.opp(4, 7.5, 0.3));
+    for (const auto& c : run<PassGenerator>(s, f.ctx)) {
+        EXPECT_FALSE(c.action.kind == Kind::Pass && c.action.to == 9)
+            << "a pass through an opponent's feet";
+    }
+}
+
+TEST(ShootGenerator, AnEmptyGoalFromTheBoxIsShotAndAGoalieNarrowsTheChoice) {
+    Fixture f;
+    State s = f.holding(38.0, 0.0);
+    const auto open = run<ShootGenerator>(s, f.ctx);
+    EXPECT_EQ(open.size(), 7u);  // every aim point along the mouth
+    s.theirs.push_back(f.opp(1, 51.5, 0.0, true));
+    const auto guarded = run<ShootGenerator>(s, f.ctx);
+    EXPECT_LT(guarded.size(), open.size());
+    for (const auto& c : guarded) EXPECT_GT(std::fabs(c.action.target.y), 1.0);
+    // From the halfway line there is no shot.
+    EXPECT_TRUE(run<ShootGenerator>(f.holding(0.0, 0.0), f.ctx).empty());
+}
+
+TEST(FieldEvaluator, OffensiveRiskFallsWithTheOpponentsDistance) {
+    Fixture f;
+    FieldEvaluator e;
+    State s = f.holding(0.0, 0.0);
+    s.theirs.push_back(f.opp(4, 1.0, 0.0));  // already at the ball
+    EXPECT_DOUBLE_EQ(e.offensiveRisk(s, f.ctx), e.weights().ore[0]);
+    s.theirs[0].pos = {30.0, 0.0};
+    EXPECT_DOUBLE_EQ(e.offensiveRisk(s, f.ctx), 0.0);
+    // Same place, less risk: worth more.
+    State pressed = f.holding(0.0, 0.0);
+    pressed.theirs.push_back(f.opp(4, 2.0, 0.0));
+    EXPECT_GT(e.evaluate(s, {}, f.ctx), e.evaluate(pressed, {}, f.ctx));
+}
+
+TEST(ChainSearch, PressedInMidfieldItPassesToTheFreeForward) {
+    Fixture f;
+    State s = f.holding(-10.0, 0.0);
+    s.theirs.push_back(f.opp(4, -8.0, 3.0));   // closing in on the holder
+    s.theirs.push_back(f.opp(5, -8.0, -3.0));
+    s.ours.push_back(f.mate(9, 12.0, 10.0));  // free, further up
+    ChainSearch search;
+    const auto r = search.search(s, f.ctx);
+    ASSERT_FALSE(r.path.empty());
+    EXPECT_TRUE(r.path.front().kind == Kind::Pass || r.path.front().kind == Kind::LeadPass ||
+                r.path.front().kind == Kind::ThroughPass)
+        << kindName(r.path.front().kind);
+    EXPECT_EQ(r.path.front().to, 9);
+    EXPECT_GT(r.nodes, 0);
+}
+
+TEST(ChainSearch, NearTheGoalItShootsAndTheBudgetIsKept) {
+    Fixture f;
+    State s = f.holding(36.0, 5.0);
+    s.ours.push_back(f.mate(9, 20.0, -10.0));
+    ChainSearch::Options o;
+    o.max_nodes = 50;
+    ChainSearch search(defaultGenerators(), FieldEvaluator(), o);
+    const auto r = search.search(s, f.ctx);
+    ASSERT_FALSE(r.path.empty());
+    EXPECT_EQ(r.path.back().kind, Kind::Shoot);
+    EXPECT_LE(r.nodes, 50 + 60);  // the last expansion may overshoot by one node's children
+}
+
+}  // namespace
+}  // namespace ss2d::chain
