@@ -22,6 +22,7 @@ debug=0
 offline_logging=0
 offline_client_mode=0
 fullstate=0
+think_log=0
 extra=()
 
 usage() {
@@ -40,6 +41,7 @@ Usage: $0 [options] [-- extra player options]
       --offline-logging     record every message and command to <team>-<unum>.ocl
       --offline-client-mode replay <log-dir>/<team>-<unum>.ocl instead of connecting
       --fullstate           use fullstate messages when the server sends them
+      --think-log           write per-cycle think time to <log-dir>/<team>-<unum>-think.csv
       --help                this help
 USAGE
 }
@@ -62,6 +64,7 @@ while [ $# -gt 0 ]; do
         --offline-logging) offline_logging=1; shift ;;
         --offline-client-mode) offline_client_mode=1; shift ;;
         --fullstate) fullstate=1; shift ;;
+        --think-log) think_log=1; shift ;;
         --help) usage; exit 0 ;;
         --) shift; extra=("$@"); break ;;
         *) usage >&2; die "unknown option '$1'" ;;
@@ -104,6 +107,7 @@ for ((i = unum; i < unum + number; i++)); do
     opts=("${common[@]}" --port "$port" --formation-dir "$formation_dir" --unum "$i")
     [ "$i" = 1 ] && opts+=(--goalie)
     [ "$fullstate" = 1 ] && opts+=(--use-fullstate)
+    [ "$think_log" = 1 ] && opts+=(--think-log)
     "$player" "${opts[@]}" "${extra[@]}" &
     pids+=($!)
     echo "$! sample_player" >> "$pid_file"

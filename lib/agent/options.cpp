@@ -109,7 +109,9 @@ ParsedOptions<PlayerConfig> parsePlayerOptions(int argc, const char* const* argv
         ("use-fullstate", po::bool_switch(&c.use_fullstate),
          "use fullstate messages when the server sends them")
         ("formation-dir", po::value(&c.formation_dir)->default_value(c.formation_dir),
-         "directory of formation files");
+         "directory of formation files")
+        ("think-log", po::bool_switch(&c.think_log),
+         "write per-cycle think time (thread CPU ms) to <log-dir>/<team>-<unum>-think.csv");
     // clang-format on
     auto parsed = parseWith(argc, argv, desc, c, out, err, "sample_player");
     if (parsed.config) {

@@ -30,6 +30,7 @@ struct PlayerConfig : AgentConfig {
     int see_wait_ms = 20;       // real-time mode: how long to wait for this cycle's see
     bool use_fullstate = false; // trust fullstate messages when the server sends them
     std::string formation_dir = "formations-dt";
+    bool think_log = false;     // write <team>-<unum>-think.csv (per-cycle think time)
 };
 
 struct CoachConfig : AgentConfig {

@@ -1,5 +1,9 @@
 #include "agent/player_agent.h"
 
+#include <time.h>
+
+#include <algorithm>
+#include <fstream>
 #include <iostream>
 
 #include "protocol/command.h"
@@ -31,6 +35,34 @@ int synchSeeInterval(ViewWidth w) {
 }
 
 }  // namespace
+
+double ThinkClock::threadMs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+ThinkClock::Summary ThinkClock::summary() const {
+    Summary s;
+    s.cycles = ms_.size();
+    if (ms_.empty()) return s;
+    std::vector<double> sorted = ms_;
+    std::sort(sorted.begin(), sorted.end());
+    double sum = 0.0;
+    for (double v : sorted) sum += v;
+    s.mean = sum / static_cast<double>(sorted.size());
+    s.p99 = sorted[static_cast<std::size_t>(0.99 * static_cast<double>(sorted.size() - 1))];
+    s.max = sorted.back();
+    return s;
+}
+
+bool ThinkClock::writeCsv(const std::string& path) const {
+    std::ofstream out(path);
+    if (!out) return false;
+    out << "cycle,think_ms\n";
+    for (std::size_t i = 0; i < ms_.size(); ++i) out << cycles_[i] << ',' << ms_[i] << '\n';
+    return static_cast<bool>(out);
+}
 
 PlayerAgent::PlayerAgent(PlayerConfig config)
     : config_(std::move(config)),
@@ -98,7 +130,12 @@ int PlayerAgent::run() {
         handle(in.text);
     }
 
-    session_.send(command::bye());  // replay checks it like any other send
+    session_.send(command::bye());
+    if (config_.think_log) {
+        const std::string path = config_.log_dir + "/" + config_.team_name + "-" +
+                                 std::to_string(game_.unum) + "-think.csv";
+        if (!think_.writeCsv(path)) std::cerr << "sample_player: cannot write " << path << '\n';
+    }  // replay checks it like any other send
     debug_log_.flush();
     if (const int replay_code = session_.finish(); replay_code != 0) exit_code = replay_code;
     if (health_.parse_failures > 0 || health_.server_errors > 0) {
@@ -119,6 +156,19 @@ void PlayerAgent::reportParseFailure(const std::string& text, const std::string&
 }
 
 bool PlayerAgent::handle(const std::string& text) {
+    const double start = ThinkClock::threadMs();
+    in_handle_ = true;
+    const bool ok = handleTimed(text);
+    in_handle_ = false;
+    think_.add(ThinkClock::threadMs() - start);
+    if (decided_in_handle_) {
+        think_.closeCycle(game_.time.cycle);
+        decided_in_handle_ = false;
+    }
+    return ok;
+}
+
+bool PlayerAgent::handleTimed(const std::string& text) {
     auto parsed = parsePlayerMessage(text);
     if (!parsed.ok()) {
         reportParseFailure(text, parsed.error.reason);
@@ -190,11 +240,20 @@ void PlayerAgent::act() {
     if (!synchMode() && decided_cycle_ == game_.time.cycle && game_.time.stopped == 0) return;
     decided_cycle_ = game_.time.cycle;
     ++health_.decisions;
+    // Think time runs to the commands leaving; inside handle() it is closed there, with the
+    // message that triggered the decision counted in.
+    const double start = ThinkClock::threadMs();
     CommandBuffer commands;
     decide(commands);
     const std::string datagram = commands.compose();
     world_.onCommandsSent(parsePlayerCommands(datagram));
     session_.send(datagram);
+    if (in_handle_) {
+        decided_in_handle_ = true;
+    } else {
+        think_.add(ThinkClock::threadMs() - start);
+        think_.closeCycle(game_.time.cycle);
+    }
     if (synchMode()) session_.send(command::done());
 }
 

@@ -2,6 +2,8 @@
 
 #include <memory>
 #include <string>
+#include <vector>
+#include <string>
 
 #include "protocol/command_buffer.h"
 #include "world/game_state.h"
@@ -19,6 +21,33 @@ struct AgentHealth {
     int server_errors = 0;
     int server_warnings = 0;
     int decisions = 0;
+};
+
+// Per-cycle think time: thread CPU time spent on a cycle's messages (parsing, world update)
+// and its decision, up to the commands leaving.
+class ThinkClock {
+public:
+    static double threadMs();
+    void add(double ms) { pending_ += ms; }
+    // The cycle is decided: close its account.
+    void closeCycle(int cycle) {
+        cycles_.push_back(cycle);
+        ms_.push_back(pending_);
+        pending_ = 0.0;
+    }
+    const std::vector<double>& perCycle() const { return ms_; }
+    // mean, p99 and max in milliseconds.
+    struct Summary {
+        double mean = 0.0, p99 = 0.0, max = 0.0;
+        std::size_t cycles = 0;
+    };
+    Summary summary() const;
+    bool writeCsv(const std::string& path) const;
+
+private:
+    double pending_ = 0.0;
+    std::vector<int> cycles_;
+    std::vector<double> ms_;
 };
 
 // The player's main loop. It owns the transport (live UDP, recording, or offline replay),
@@ -40,6 +69,7 @@ public:
     int run();
 
     const AgentHealth& health() const { return health_; }
+    const ThinkClock& thinkClock() const { return think_; }
 
 protected:
     // Called for every parsed message after the agent's own bookkeeping.
@@ -57,6 +87,7 @@ protected:
 
 private:
     bool handle(const std::string& text);
+    bool handleTimed(const std::string& text);
     void updateGameState(const PlayerMessage& message);
     void act();
     bool seeDueThisCycle() const;
@@ -66,6 +97,9 @@ private:
     WorldModel world_;
     GameState& game_;  // world_.game()
     AgentHealth health_;
+    ThinkClock think_;
+    bool in_handle_ = false;
+    bool decided_in_handle_ = false;
     DebugLog debug_log_;
     Session session_;
 

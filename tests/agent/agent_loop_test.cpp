@@ -154,6 +154,22 @@ TEST(AgentLoop, ReplayReproducesTheRecordedCommands) {
     TestPlayer player(c);
     EXPECT_EQ(player.run(), 0);
     EXPECT_EQ(player.health().decisions, 1);
+    // One decided cycle, one think-time entry, and it took some CPU time.
+    ASSERT_EQ(player.thinkClock().perCycle().size(), 1u);
+    EXPECT_GT(player.thinkClock().perCycle()[0], 0.0);
+}
+
+TEST(ThinkClock, SummaryOfHandWorkedTimes) {
+    ThinkClock clock;
+    for (int i = 1; i <= 100; ++i) {
+        clock.add(static_cast<double>(i) / 10.0);  // 0.1 .. 10 ms
+        clock.closeCycle(i);
+    }
+    const auto s = clock.summary();
+    EXPECT_EQ(s.cycles, 100u);
+    EXPECT_NEAR(s.mean, 5.05, 1e-9);
+    EXPECT_NEAR(s.p99, 9.9, 1e-9);  // index floor(0.99 * 99) = 98 -> 9.9
+    EXPECT_NEAR(s.max, 10.0, 1e-9);
 }
 
 TEST(AgentLoop, ReplayReportsADivergence) {
