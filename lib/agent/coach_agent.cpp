@@ -3,18 +3,10 @@
 #include <iostream>
 
 #include "protocol/command.h"
+#include "protocol/overloaded.h"
 #include "protocol/parser.h"
 
 namespace ss2d {
-
-namespace {
-template <class... F>
-struct Overloaded : F... {
-    using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-}  // namespace
 
 CoachAgent::CoachAgent(CoachConfig config)
     : config_(std::move(config)),
@@ -33,10 +25,10 @@ int CoachAgent::run() {
         return 1;
     }
     const volatile int* stop = installStopHandler();
-    if (!session_.greet(command::coachInit(config_.team_name, config_.client_version),
-                        config_.server_wait_seconds,
-                        [this](const std::string& text) { return handle(text) && accepted_; },
-                        stop)) {
+    if (!session_.greet(
+            command::coachInit(config_.team_name, config_.client_version),
+            config_.server_wait_seconds,
+            [this](const std::string& text) { return handle(text) && accepted_; }, stop)) {
         return 1;
     }
     session_.nameLog(stem);
@@ -47,30 +39,10 @@ int CoachAgent::run() {
     session_.send(command::eye(true));
     onInit();
 
-    int exit_code = 0;
-    double silent_ms = 0.0;
-    while (!*stop && !game_.game_over) {
-        Incoming in = session_.receive(kMaxWaitMs);
-        if (in.kind == Incoming::Kind::Closed) {
-            if (!session_.replaying()) {
-                std::cerr << "sample_coach: connection lost: " << in.text << '\n';
-                exit_code = 3;
-            }
-            break;
-        }
-        if (in.kind == Incoming::Kind::Timeout) {
-            silent_ms += kMaxWaitMs;
-            if (silent_ms >= config_.server_wait_seconds * 1000.0) {
-                std::cerr << "sample_coach: server silent for " << config_.server_wait_seconds
-                          << " s, leaving\n";
-                exit_code = 3;
-                break;
-            }
-            continue;
-        }
-        silent_ms = 0.0;
-        handle(in.text);
-    }
+    int exit_code =
+        session_.loop(config_.server_wait_seconds, stop,
+                      {[] { return kMaxWaitMs; }, [this](const std::string& text) { handle(text); },
+                       [] {}, [this] { return game_.game_over; }});
     session_.send(command::coachBye());
     debug_log_.flush();
     if (const int replay_code = session_.finish(); replay_code != 0) exit_code = replay_code;
@@ -103,23 +75,22 @@ bool CoachAgent::handle(const std::string& text) {
 
 void CoachAgent::updateGameState(const CoachMessage& message) {
     world_.handle(message);
-    std::visit(
-        Overloaded{
-            [&](const CoachInitMessage&) { accepted_ = true; },
-            [&](const SeeGlobalMessage&) { debug_log_.setTime(game_.time); },
-            [&](const ErrorMessage& m) {
-                ++health_.server_errors;
-                if (session_.firstTime("error " + m.text)) {
-                    std::cerr << "sample_coach: server error: " << m.text << '\n';
-                }
-            },
-            [&](const WarningMessage& m) {
-                ++health_.server_warnings;
-                debug_log_.text(DebugLog::kSystem, "server warning: " + m.text);
-            },
-            [&](const auto&) {},
-        },
-        message);
+    std::visit(Overloaded{
+                   [&](const CoachInitMessage&) { accepted_ = true; },
+                   [&](const SeeGlobalMessage&) { debug_log_.setTime(game_.time); },
+                   [&](const ErrorMessage& m) {
+                       ++health_.server_errors;
+                       if (session_.firstTime("error " + m.text)) {
+                           std::cerr << "sample_coach: server error: " << m.text << '\n';
+                       }
+                   },
+                   [&](const WarningMessage& m) {
+                       ++health_.server_warnings;
+                       debug_log_.text(DebugLog::kSystem, "server warning: " + m.text);
+                   },
+                   [&](const auto&) {},
+               },
+               message);
 }
 
 void CoachAgent::act() {

@@ -1,10 +1,10 @@
 #pragma once
 
-#include "protocol/command_buffer.h"
 #include "agent/options.h"
 #include "agent/player_agent.h"
 #include "agent/session.h"
 #include "debug/debug_log.h"
+#include "protocol/command_buffer.h"
 #include "protocol/messages.h"
 #include "world/coach_world.h"
 
@@ -15,7 +15,7 @@ namespace ss2d {
 // see_global in real time. The coach's commands (change_player_type, freeform say, ...) are
 // sent as separate datagrams, as the server reads one coach command per message.
 class CoachAgent {
-public:
+  public:
     explicit CoachAgent(CoachConfig config);
     virtual ~CoachAgent();
     CoachAgent(const CoachAgent&) = delete;
@@ -25,7 +25,7 @@ public:
     int run();
     const AgentHealth& health() const { return health_; }
 
-protected:
+  protected:
     virtual void onMessage(const CoachMessage& message) { (void)message; }
     virtual void onInit() {}
     // Appends whole commands, each sent as its own datagram.
@@ -38,7 +38,7 @@ protected:
     bool synchMode() const { return world_.game().server_param.synch_mode; }
     void send(const std::string& command) { session_.send(command); }
 
-private:
+  private:
     bool handle(const std::string& text);
     void updateGameState(const CoachMessage& message);
     void act();

@@ -77,8 +77,8 @@ ParsedOptions<Config> parseWith(int argc, const char* const* argv, po::options_d
     if (c.team_name.empty() || c.team_name.size() > 15 ||
         c.team_name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
                                       "0123456789_-") != std::string::npos) {
-        err << program << ": --team must be 1-15 characters of [-_a-zA-Z0-9], got '"
-            << c.team_name << "'\n";
+        err << program << ": --team must be 1-15 characters of [-_a-zA-Z0-9], got '" << c.team_name
+            << "'\n";
         result.exit_code = 2;
         return result;
     }

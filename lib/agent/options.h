@@ -15,22 +15,22 @@ struct AgentConfig {
     std::string team_name = "ss2d";
     int client_version = 19;
     std::string log_dir = ".";
-    bool debug = false;                     // write the soccerwindow2 debug log
+    bool debug = false;                        // write the soccerwindow2 debug log
     std::uint32_t debug_levels = 0xffffffffu;  // DebugLog::Level bit mask
-    bool offline_logging = false;           // record every message and command
-    bool offline_client_mode = false;       // replay a recorded session, no network
-    std::string offline_log;                // replay input; default <log_dir>/<team>-<unum>.ocl
-    double server_wait_seconds = 5.0;       // give up when the server is silent this long
+    bool offline_logging = false;              // record every message and command
+    bool offline_client_mode = false;          // replay a recorded session, no network
+    std::string offline_log;                   // replay input; default <log_dir>/<team>-<unum>.ocl
+    double server_wait_seconds = 5.0;          // give up when the server is silent this long
 };
 
 struct PlayerConfig : AgentConfig {
     bool goalie = false;
-    int unum = 0;               // needed to find the replay log; 0 = unknown
-    bool reconnect = false;     // reconnect as `unum` instead of init
-    int see_wait_ms = 20;       // real-time mode: how long to wait for this cycle's see
-    bool use_fullstate = false; // trust fullstate messages when the server sends them
+    int unum = 0;                // needed to find the replay log; 0 = unknown
+    bool reconnect = false;      // reconnect as `unum` instead of init
+    int see_wait_ms = 20;        // real-time mode: how long to wait for this cycle's see
+    bool use_fullstate = false;  // trust fullstate messages when the server sends them
     std::string formation_dir = "formations-dt";
-    bool think_log = false;     // write <team>-<unum>-think.csv (per-cycle think time)
+    bool think_log = false;  // write <team>-<unum>-think.csv (per-cycle think time)
 };
 
 struct CoachConfig : AgentConfig {

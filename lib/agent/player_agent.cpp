@@ -7,19 +7,13 @@
 #include <iostream>
 
 #include "protocol/command.h"
+#include "protocol/overloaded.h"
 #include "protocol/parser.h"
 #include "protocol/player_command.h"
 
 namespace ss2d {
 
 namespace {
-
-template <class... F>
-struct Overloaded : F... {
-    using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
 
 // With synch_see (always on from protocol 18) a see comes every 1, 2 or 3 cycles.
 int synchSeeInterval(ViewWidth w) {
@@ -82,53 +76,36 @@ int PlayerAgent::run() {
     }
     const volatile int* stop = installStopHandler();
 
-    const std::string hello = config_.reconnect
-                                  ? command::reconnect(config_.team_name, config_.unum)
-                                  : command::init(config_.team_name, config_.client_version,
-                                                  config_.goalie);
-    if (!session_.greet(hello, config_.server_wait_seconds,
-                        [this](const std::string& text) { return handle(text) && game_.unum > 0; },
-                        stop)) {
+    const std::string hello =
+        config_.reconnect
+            ? command::reconnect(config_.team_name, config_.unum)
+            : command::init(config_.team_name, config_.client_version, config_.goalie);
+    if (!session_.greet(
+            hello, config_.server_wait_seconds,
+            [this](const std::string& text) { return handle(text) && game_.unum > 0; }, stop)) {
         return 1;
     }
     session_.nameLog(config_.team_name + "-" + std::to_string(game_.unum));
-    if (config_.debug &&
-        !debug_log_.open(config_.log_dir, config_.team_name, game_.unum, config_.debug_levels,
-                         &error)) {
+    if (config_.debug && !debug_log_.open(config_.log_dir, config_.team_name, game_.unum,
+                                          config_.debug_levels, &error)) {
         std::cerr << "sample_player: " << error << '\n';
     }
     onInit();
 
-    int exit_code = 0;
-    double silent_ms = 0.0;
-    while (!*stop && !game_.game_over) {
-        const int wait = waiting_for_see_ ? std::min(config_.see_wait_ms, kMaxWaitMs) : kMaxWaitMs;
-        Incoming in = session_.receive(wait);
-        if (in.kind == Incoming::Kind::Closed) {
-            if (!session_.replaying()) {
-                std::cerr << "sample_player: connection lost: " << in.text << '\n';
-                exit_code = 3;
-            }
-            break;
-        }
-        if (in.kind == Incoming::Kind::Timeout) {
-            silent_ms += wait;
-            if (waiting_for_see_) {
-                // The see we hoped for did not come in time: decide on what we have.
-                waiting_for_see_ = false;
-                act();
-            }
-            if (silent_ms >= config_.server_wait_seconds * 1000.0) {
-                std::cerr << "sample_player " << game_.unum << ": server silent for "
-                          << config_.server_wait_seconds << " s, leaving\n";
-                exit_code = 3;
-                break;
-            }
-            continue;
-        }
-        silent_ms = 0.0;
-        handle(in.text);
-    }
+    int exit_code = session_.loop(
+        config_.server_wait_seconds, stop,
+        {[this] {
+             return waiting_for_see_ ? std::min(config_.see_wait_ms, kMaxWaitMs) : kMaxWaitMs;
+         },
+         [this](const std::string& text) { handle(text); },
+         [this] {
+             if (waiting_for_see_) {
+                 // The see we hoped for did not come in time: decide on what we have.
+                 waiting_for_see_ = false;
+                 act();
+             }
+         },
+         [this] { return game_.game_over; }});
 
     session_.send(command::bye());
     if (config_.think_log) {
@@ -203,36 +180,35 @@ bool PlayerAgent::seeDueThisCycle() const {
 
 void PlayerAgent::updateGameState(const PlayerMessage& message) {
     world_.handle(message);
-    std::visit(
-        Overloaded{
-            [&](const ServerParamMessage& m) {
-                ServerParam probe;
-                for (const auto& name : probe.apply(m.values)) {
-                    if (session_.firstTime("server_param " + name)) {
-                        debug_log_.text(DebugLog::kSystem, "unknown server_param " + name);
-                    }
-                }
-            },
-            [&](const SenseBodyMessage& m) {
-                last_sense_cycle_ = m.time;
-                debug_log_.setTime(game_.time);
-            },
-            [&](const SeeMessage& m) { last_see_cycle_ = m.time; },
-            [&](const ErrorMessage& m) {
-                ++health_.server_errors;
-                if (session_.firstTime("error " + m.text)) {
-                    std::cerr << "sample_player " << game_.unum << ": server error: " << m.text
-                              << '\n';
-                }
-                debug_log_.text(DebugLog::kSystem, "server error: " + m.text);
-            },
-            [&](const WarningMessage& m) {
-                ++health_.server_warnings;
-                debug_log_.text(DebugLog::kSystem, "server warning: " + m.text);
-            },
-            [&](const auto&) {},
-        },
-        message);
+    std::visit(Overloaded{
+                   [&](const ServerParamMessage& m) {
+                       ServerParam probe;
+                       for (const auto& name : probe.apply(m.values)) {
+                           if (session_.firstTime("server_param " + name)) {
+                               debug_log_.text(DebugLog::kSystem, "unknown server_param " + name);
+                           }
+                       }
+                   },
+                   [&](const SenseBodyMessage& m) {
+                       last_sense_cycle_ = m.time;
+                       debug_log_.setTime(game_.time);
+                   },
+                   [&](const SeeMessage& m) { last_see_cycle_ = m.time; },
+                   [&](const ErrorMessage& m) {
+                       ++health_.server_errors;
+                       if (session_.firstTime("error " + m.text)) {
+                           std::cerr << "sample_player " << game_.unum
+                                     << ": server error: " << m.text << '\n';
+                       }
+                       debug_log_.text(DebugLog::kSystem, "server error: " + m.text);
+                   },
+                   [&](const WarningMessage& m) {
+                       ++health_.server_warnings;
+                       debug_log_.text(DebugLog::kSystem, "server warning: " + m.text);
+                   },
+                   [&](const auto&) {},
+               },
+               message);
 }
 
 void PlayerAgent::act() {

@@ -3,15 +3,14 @@
 #include <memory>
 #include <string>
 #include <vector>
-#include <string>
 
-#include "protocol/command_buffer.h"
-#include "world/game_state.h"
-#include "world/world_model.h"
 #include "agent/options.h"
 #include "agent/session.h"
 #include "debug/debug_log.h"
+#include "protocol/command_buffer.h"
 #include "protocol/messages.h"
+#include "world/game_state.h"
+#include "world/world_model.h"
 
 namespace ss2d {
 
@@ -26,7 +25,7 @@ struct AgentHealth {
 // Per-cycle think time: thread CPU time spent on a cycle's messages (parsing, world update)
 // and its decision, up to the commands leaving.
 class ThinkClock {
-public:
+  public:
     static double threadMs();
     void add(double ms) { pending_ += ms; }
     // The cycle is decided: close its account.
@@ -44,7 +43,7 @@ public:
     Summary summary() const;
     bool writeCsv(const std::string& path) const;
 
-private:
+  private:
     double pending_ = 0.0;
     std::vector<int> cycles_;
     std::vector<double> ms_;
@@ -57,7 +56,7 @@ private:
 //    timing, v18+), or after --see-wait-ms at most, so the commands leave early in the cycle.
 // Subclasses (the team, in src/) see every parsed message through onMessage() and decide.
 class PlayerAgent {
-public:
+  public:
     explicit PlayerAgent(PlayerConfig config);
     virtual ~PlayerAgent();
     PlayerAgent(const PlayerAgent&) = delete;
@@ -71,7 +70,7 @@ public:
     const AgentHealth& health() const { return health_; }
     const ThinkClock& thinkClock() const { return think_; }
 
-protected:
+  protected:
     // Called for every parsed message after the agent's own bookkeeping.
     virtual void onMessage(const PlayerMessage& message) { (void)message; }
     // Called once the server has accepted us (side and unum known).
@@ -85,7 +84,7 @@ protected:
     DebugLog& debugLog() { return debug_log_; }
     bool synchMode() const { return world_.game().server_param.synch_mode; }
 
-private:
+  private:
     bool handle(const std::string& text);
     bool handleTimed(const std::string& text);
     void updateGameState(const PlayerMessage& message);

@@ -12,7 +12,9 @@ namespace ss2d {
 
 namespace {
 volatile int g_stop_requested = 0;
-void onSignal(int) { g_stop_requested = 1; }
+void onSignal(int) {
+    g_stop_requested = 1;
+}
 }  // namespace
 
 const volatile int* installStopHandler() {
@@ -21,8 +23,7 @@ const volatile int* installStopHandler() {
     return &g_stop_requested;
 }
 
-bool Session::open(const AgentConfig& config, const std::string& replay_stem,
-                   std::string* error) {
+bool Session::open(const AgentConfig& config, const std::string& replay_stem, std::string* error) {
     log_dir_ = config.log_dir;
     if (config.offline_client_mode) {
         const std::string path =
@@ -96,6 +97,33 @@ bool Session::greet(const std::string& hello, double wait_seconds,
     }
     std::cerr << program_ << ": no answer from the server within " << wait_seconds << " s\n";
     return false;
+}
+
+int Session::loop(double wait_seconds, const volatile int* stop_flag, const LoopHooks& hooks) {
+    double silent_ms = 0.0;
+    while (!*stop_flag && !hooks.finished()) {
+        const int wait = hooks.wait_ms();
+        Incoming in = transport_->receive(wait);
+        if (in.kind == Incoming::Kind::Closed) {
+            if (!replaying()) {
+                std::cerr << program_ << ": connection lost: " << in.text << '\n';
+                return 3;
+            }
+            return 0;
+        }
+        if (in.kind == Incoming::Kind::Timeout) {
+            silent_ms += wait;
+            hooks.on_timeout();
+            if (silent_ms >= wait_seconds * 1000.0) {
+                std::cerr << program_ << ": server silent for " << wait_seconds << " s, leaving\n";
+                return 3;
+            }
+            continue;
+        }
+        silent_ms = 0.0;
+        hooks.on_message(in.text);
+    }
+    return 0;
 }
 
 int Session::finish() {

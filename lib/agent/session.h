@@ -14,7 +14,7 @@ namespace ss2d {
 // live UDP with offline logging, or offline replay), names the offline log after the uniform
 // number once it is known, and checks at the end that a replay reproduced every recorded send.
 class Session {
-public:
+  public:
     // program: "sample_player" or "sample_coach", used in messages.
     // log_stem: the replay log's name without extension when the unum is known (e.g. "team-3"
     // or "team-coach"); empty when it is not known yet.
@@ -40,10 +40,22 @@ public:
                const std::function<bool(const std::string&)>& handle,
                const volatile int* stop_flag);
 
+    // The receive loop of a connected agent, until `finished()` says so, a stop is requested,
+    // the connection closes, or the server is silent for `wait_seconds`. Each message goes to
+    // `on_message`; each time-out (after `wait_ms()` milliseconds) to `on_timeout`. Returns the
+    // exit code: 0, or 3 when the server was lost.
+    struct LoopHooks {
+        std::function<int()> wait_ms;
+        std::function<void(const std::string&)> on_message;
+        std::function<void()> on_timeout;
+        std::function<bool()> finished;
+    };
+    int loop(double wait_seconds, const volatile int* stop_flag, const LoopHooks& hooks);
+
     // True the first time `key` is seen: report a kind of problem once, not every cycle.
     bool firstTime(const std::string& key) { return reported_.insert(key).second; }
 
-private:
+  private:
     std::string program_;
     std::function<int()> cycle_;
     std::unique_ptr<Transport> transport_;

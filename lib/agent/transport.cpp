@@ -2,7 +2,9 @@
 
 namespace ss2d {
 
-bool UdpTransport::send(std::string_view datagram) { return client_.send(datagram); }
+bool UdpTransport::send(std::string_view datagram) {
+    return client_.send(datagram);
+}
 
 Incoming UdpTransport::receive(int timeout_ms) {
     Incoming in;

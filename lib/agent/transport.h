@@ -24,7 +24,7 @@ struct Incoming {
 // The one seam between the decision loop and the network. The live client, the offline
 // replay and the recorder all sit behind it, so replay runs exactly the code that played.
 class Transport {
-public:
+  public:
     virtual ~Transport() = default;
     virtual bool send(std::string_view datagram) = 0;
     virtual Incoming receive(int timeout_ms) = 0;
@@ -32,27 +32,27 @@ public:
 };
 
 class UdpTransport final : public Transport {
-public:
+  public:
     explicit UdpTransport(UdpClient client) : client_(std::move(client)) {}
     bool send(std::string_view datagram) override;
     Incoming receive(int timeout_ms) override;
     std::string describe() const override;
 
-private:
+  private:
     UdpClient client_;
 };
 
 // Writes every received message, time-out and sent datagram to an offline log, stamped with
 // the cycle the agent believes it is in (asked through `cycle`).
 class RecordingTransport final : public Transport {
-public:
+  public:
     RecordingTransport(std::unique_ptr<Transport> inner, std::unique_ptr<OfflineLogWriter> writer,
                        std::function<int()> cycle);
     bool send(std::string_view datagram) override;
     Incoming receive(int timeout_ms) override;
     std::string describe() const override { return inner_->describe() + " (recording)"; }
 
-private:
+  private:
     std::unique_ptr<Transport> inner_;
     std::unique_ptr<OfflineLogWriter> writer_;
     std::function<int()> cycle_;
@@ -61,7 +61,7 @@ private:
 // Replays an offline log: receive() hands back the recorded messages and time-outs in order,
 // send() checks each datagram against the one recorded live (cycle and bytes).
 class ReplayTransport final : public Transport {
-public:
+  public:
     struct Mismatch {
         int cycle = 0;
         std::string expected;  // empty: the live agent sent nothing more
@@ -83,7 +83,7 @@ public:
     // The agent's own cycle, compared with the stamp of each recorded send.
     void setCycleSource(std::function<int()> cycle) { cycle_ = std::move(cycle); }
 
-private:
+  private:
     ReplayTransport() = default;
 
     std::string path_;

@@ -18,8 +18,8 @@ void putText(std::ofstream& out, std::string_view s) {
 }
 }  // namespace
 
-bool DebugLog::open(const std::string& dir, const std::string& team, int unum,
-                    std::uint32_t levels, std::string* error) {
+bool DebugLog::open(const std::string& dir, const std::string& team, int unum, std::uint32_t levels,
+                    std::string* error) {
     close();
     std::string path = dir;
     if (!path.empty() && path.back() != '/') path += '/';
@@ -95,8 +95,8 @@ void DebugLog::sector(std::uint32_t level, double x, double y, double min_r, dou
     out_ << '\n';
 }
 
-void DebugLog::triangle(std::uint32_t level, double x1, double y1, double x2, double y2,
-                        double x3, double y3, std::string_view color, bool fill) {
+void DebugLog::triangle(std::uint32_t level, double x1, double y1, double x2, double y2, double x3,
+                        double y3, std::string_view color, bool fill) {
     if (!enabled(level)) return;
     begin(level, fill ? 'T' : 't');
     for (double v : {x1, y1, x2, y2, x3, y3}) putNumber(out_, v);

@@ -15,7 +15,7 @@ namespace ss2d {
 // r/R rectangle, s/S sector, t/T triangle, m text at a point. Levels are bit flags so a
 // developer can show or hide one topic at a time in the viewer.
 class DebugLog {
-public:
+  public:
     enum Level : std::uint32_t {
         kSystem = 1u << 0,
         kSensor = 1u << 1,
@@ -63,15 +63,14 @@ public:
     void rect(std::uint32_t level, double left, double top, double width, double height,
               std::string_view color = {}, bool fill = false);
     void sector(std::uint32_t level, double x, double y, double min_r, double max_r,
-                double start_deg, double span_deg, std::string_view color = {},
-                bool fill = false);
+                double start_deg, double span_deg, std::string_view color = {}, bool fill = false);
     void triangle(std::uint32_t level, double x1, double y1, double x2, double y2, double x3,
                   double y3, std::string_view color = {}, bool fill = false);
     void message(std::uint32_t level, double x, double y, std::string_view msg,
                  std::string_view color = {});
     void flush();
 
-private:
+  private:
     void begin(std::uint32_t level, char type);
 
     std::ofstream out_;

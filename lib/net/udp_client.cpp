@@ -111,6 +111,8 @@ UdpClient::Status UdpClient::receive(std::string& out, int timeout_ms) {
     return Status::Message;
 }
 
-std::uint16_t UdpClient::destinationPort() const { return ntohs(dest_.sin_port); }
+std::uint16_t UdpClient::destinationPort() const {
+    return ntohs(dest_.sin_port);
+}
 
 }  // namespace ss2d

@@ -16,7 +16,7 @@ namespace ss2d {
 // receive() waits with poll() and a timeout, so the decision loop is never blocked for longer
 // than it asks for.
 class UdpClient {
-public:
+  public:
     enum class Status { Message, Timeout, Error };
 
     UdpClient(const UdpClient&) = delete;
@@ -38,7 +38,7 @@ public:
     std::uint16_t destinationPort() const;
     const std::string& lastError() const { return last_error_; }
 
-private:
+  private:
     UdpClient() = default;
 
     int fd_ = -1;

@@ -8,7 +8,7 @@ namespace ss2d {
 // command (dash, turn, kick, tackle, catch, move) per cycle, so setting it again replaces it;
 // the other slots can each be used once per cycle alongside it.
 class CommandBuffer {
-public:
+  public:
     void setBody(std::string c) { body_ = std::move(c); }
     void setNeck(std::string c) { neck_ = std::move(c); }
     void setView(std::string c) { view_ = std::move(c); }
@@ -29,7 +29,7 @@ public:
     bool empty() const { return compose().empty(); }
     void clear() { *this = CommandBuffer(); }
 
-private:
+  private:
     std::string body_, neck_, view_, focus_, point_, attention_, say_;
 };
 

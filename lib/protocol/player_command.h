@@ -51,10 +51,9 @@ struct OtherCommand {
     std::string_view name;
 };
 
-using PlayerCommand =
-    std::variant<DashCommand, TurnCommand, TurnNeckCommand, KickCommand, TackleCommand,
-                 CatchCommand, MoveCommand, ChangeViewCommand, ChangeFocusCommand, PointToCommand,
-                 OtherCommand>;
+using PlayerCommand = std::variant<DashCommand, TurnCommand, TurnNeckCommand, KickCommand,
+                                   TackleCommand, CatchCommand, MoveCommand, ChangeViewCommand,
+                                   ChangeFocusCommand, PointToCommand, OtherCommand>;
 
 // Reads every top-level command of one datagram. Malformed commands are skipped (the server
 // would reject them too); the views in OtherCommand point into `text`.

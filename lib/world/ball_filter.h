@@ -11,7 +11,7 @@ namespace ss2d {
 // anisotropic error of a quantised distance and a rounded direction; a sight that the
 // prediction cannot explain means someone kicked the ball, and the filter restarts there.
 class BallFilter {
-public:
+  public:
     struct Observation {
         Vector2D pos;
         Eigen::Matrix2d pos_cov;
@@ -37,7 +37,7 @@ public:
     double posStdDev() const { return std::sqrt(0.5 * (P_(0, 0) + P_(1, 1))); }
     double velStdDev() const { return std::sqrt(0.5 * (P_(2, 2) + P_(3, 3))); }
 
-private:
+  private:
     Eigen::Vector4d x_ = Eigen::Vector4d::Zero();
     Eigen::Matrix4d P_ = Eigen::Matrix4d::Identity() * 1e4;
     bool valid_ = false;

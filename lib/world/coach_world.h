@@ -16,14 +16,14 @@ namespace ss2d {
 // "changed", so they are inferred from how fast each opponent is seen to run.
 // Positions are in OUR TEAM'S FRAME (we attack +x).
 class CoachWorld {
-public:
+  public:
     struct Player {
         bool seen = false;
         bool goalie = false;
         Vector2D pos, vel;
         double body = 0.0, neck = 0.0;
-        int type = 0;             // ours: exact; theirs: the inferred type (0 until changed)
-        bool type_known = true;   // false for an opponent whose type changed and is not inferred
+        int type = 0;            // ours: exact; theirs: the inferred type (0 until changed)
+        bool type_known = true;  // false for an opponent whose type changed and is not inferred
         double max_speed_seen = 0.0;  // after-decay speed, the largest seen
         bool kicking = false, tackling = false;
         Card card = Card::None;
@@ -40,7 +40,7 @@ public:
     const Vector2D& ballVel() const { return ball_vel_; }
     const std::string& opponentName() const { return their_name_; }
 
-private:
+  private:
     Vector2D frame(double x, double y) const {
         return game_.side == Side::Right ? Vector2D(-x, -y) : Vector2D(x, y);
     }

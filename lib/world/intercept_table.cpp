@@ -30,7 +30,8 @@ int InterceptTable::reachCycles(const ServerParam& sp, const Interceptor& who,
         if (diff > allowed) {
             // Short distances behind: a back dash beats turning round.
             if (diff > 140.0 && dist < 2.5) {
-                return static_cast<int>(std::ceil(dist / (type.dashAccelMax(sp) * sp.back_dash_rate + 1e-9)));
+                return static_cast<int>(
+                    std::ceil(dist / (type.dashAccelMax(sp) * sp.back_dash_rate + 1e-9)));
             }
             double speed = who.vel.r();
             double left = diff;
@@ -47,7 +48,8 @@ int InterceptTable::reachCycles(const ServerParam& sp, const Interceptor& who,
 }
 
 void InterceptTable::compute(const ServerParam& sp, const Vector2D& ball_pos,
-                             const Vector2D& ball_vel, const std::vector<Interceptor>& interceptors) {
+                             const Vector2D& ball_vel,
+                             const std::vector<Interceptor>& interceptors) {
     const BallModel ball(sp);
     path_.resize(kHorizon + 1);
     BallState s{ball_pos, ball_vel};

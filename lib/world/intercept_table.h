@@ -32,7 +32,7 @@ struct InterceptResult {
 // dashes to cover the rest (the type's dash-distance table), must not exceed k. Uses the one
 // ball model. Stale players get the benefit of the doubt: their staleness is credited to them.
 class InterceptTable {
-public:
+  public:
     static constexpr int kHorizon = 60;
 
     void compute(const ServerParam& sp, const Vector2D& ball_pos, const Vector2D& ball_vel,
@@ -57,7 +57,7 @@ public:
     static int reachCycles(const ServerParam& sp, const Interceptor& who, const Vector2D& target,
                            int after_cycles, const DashDistanceTable& dash);
 
-private:
+  private:
     // Dash tables of the types seen in the last compute(), built once each.
     std::vector<std::pair<const PlayerType*, DashDistanceTable>> dash_tables_;
     std::vector<Vector2D> path_;

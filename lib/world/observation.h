@@ -37,9 +37,13 @@ inline Interval seenDistanceRange(double q, double qstep) {
 }
 
 // The true directions (degrees) that the server reports as the integer `dir`.
-inline Interval seenDirectionRange(double dir) { return {dir - 0.5, dir + 0.5}; }
+inline Interval seenDirectionRange(double dir) {
+    return {dir - 0.5, dir + 0.5};
+}
 
 // Standard deviation of a value known only to lie uniformly in an interval.
-inline double uniformStdDev(const Interval& i) { return i.width() / std::sqrt(12.0); }
+inline double uniformStdDev(const Interval& i) {
+    return i.width() / std::sqrt(12.0);
+}
 
 }  // namespace ss2d

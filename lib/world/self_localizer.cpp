@@ -16,7 +16,9 @@ constexpr double kDirSlack = 0.05;
 constexpr std::size_t kMaxLandmarks = 10;
 constexpr int kMaxDraws = 1200;
 
-double angleDiff(double a, double b) { return AngleDeg::normalize(a - b); }
+double angleDiff(double a, double b) {
+    return AngleDeg::normalize(a - b);
+}
 
 }  // namespace
 
@@ -25,11 +27,20 @@ Interval headFromLine(const LineSighting& line, bool outside) {
     // s - 90 (s > 0) or s + 90 (s <= 0), rounded; so a negative report means s = dir + 90.
     double normal = 0.0;
     switch (line.which) {
-        case 'l': normal = 180.0; break;
-        case 'r': normal = 0.0; break;
-        case 't': normal = -90.0; break;
-        case 'b': normal = 90.0; break;
-        default: return {-180.0, 180.0};
+        case 'l':
+            normal = 180.0;
+            break;
+        case 'r':
+            normal = 0.0;
+            break;
+        case 't':
+            normal = -90.0;
+            break;
+        case 'b':
+            normal = 90.0;
+            break;
+        default:
+            return {-180.0, 180.0};
     }
     if (outside) normal += 180.0;
     const double s = line.dir < 0.0 ? line.dir + 90.0 : line.dir - 90.0;
@@ -81,10 +92,9 @@ bool SelfLocalizer::update(const std::vector<LandmarkSighting>& all_landmarks,
                            const std::optional<LineSighting>& line, double neck) {
     if (all_landmarks.empty()) return false;
     std::vector<LandmarkSighting> landmarks = all_landmarks;
-    std::sort(landmarks.begin(), landmarks.end(),
-              [](const LandmarkSighting& a, const LandmarkSighting& b) {
-                  return a.dist.lo < b.dist.lo;
-              });
+    std::sort(
+        landmarks.begin(), landmarks.end(),
+        [](const LandmarkSighting& a, const LandmarkSighting& b) { return a.dist.lo < b.dist.lo; });
     if (landmarks.size() > kMaxLandmarks) landmarks.resize(kMaxLandmarks);
 
     // The head direction window: from the line when one is seen (a degree wide), else open.

@@ -12,9 +12,9 @@ namespace ss2d {
 
 // One landmark as seen: where it is on the field, and what the see message said.
 struct LandmarkSighting {
-    Vector2D global;  // the landmark's field position
-    Interval dist;    // true distances consistent with the report
-    double dir = 0.0; // reported direction relative to the head (whole degrees)
+    Vector2D global;   // the landmark's field position
+    Interval dist;     // true distances consistent with the report
+    double dir = 0.0;  // reported direction relative to the head (whole degrees)
 };
 
 // One field line as seen ('l', 'r', 't' or 'b').
@@ -31,7 +31,7 @@ struct LineSighting {
 // ruled out; new particles are drawn from the nearest landmark's region when too few survive.
 // The estimate is their mean. The random source is seeded, so a replay gives the same answer.
 class SelfLocalizer {
-public:
+  public:
     static constexpr int kParticles = 160;
 
     explicit SelfLocalizer(std::uint32_t seed = 0x55d2u) : rng_(seed) {}
@@ -57,14 +57,16 @@ public:
     double positionSpread() const { return pos_spread_; }
     double bodySpread() const { return body_spread_; }
 
-private:
+  private:
     struct Particle {
         double x, y, body;
     };
     bool consistent(const Particle& p, const std::vector<LandmarkSighting>& landmarks,
                     double neck) const;
     void summarise();
-    double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+    double uniform(double lo, double hi) {
+        return std::uniform_real_distribution<double>(lo, hi)(rng_);
+    }
 
     std::vector<Particle> particles_;
     std::mt19937 rng_;

@@ -7,6 +7,7 @@
 #include "physics/kick_model.h"
 #include "physics/stamina_model.h"
 #include "protocol/markers.h"
+#include "protocol/overloaded.h"
 #include "world/observation.h"
 
 namespace ss2d {
@@ -22,7 +23,9 @@ constexpr int kUnumMemory = 30;
 constexpr double kStepGain = 0.5;  // how much of a position surprise goes into the step
 
 // The middle of the values the server truncates (toward zero) to the integer `v`.
-double untruncate(double v) { return v > 0.0 ? v + 0.5 : v < 0.0 ? v - 0.5 : 0.0; }
+double untruncate(double v) {
+    return v > 0.0 ? v + 0.5 : v < 0.0 ? v - 0.5 : 0.0;
+}
 
 bool ballPlacedAtCentre(PlayMode m) {
     return m == PlayMode::BeforeKickOff || m == PlayMode::KickOffLeft ||
@@ -31,7 +34,9 @@ bool ballPlacedAtCentre(PlayMode m) {
 
 }  // namespace
 
-double SelfObject::head() const { return AngleDeg::normalize(body + neck); }
+double SelfObject::head() const {
+    return AngleDeg::normalize(body + neck);
+}
 
 WorldModel::WorldModel() = default;
 
@@ -41,52 +46,42 @@ void WorldModel::configure(const std::string& team_name, bool goalie, bool trust
     trust_fullstate_ = trust_fullstate;
 }
 
-namespace {
-template <class... F>
-struct Overloaded : F... {
-    using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-}  // namespace
-
 void WorldModel::handle(const PlayerMessage& message) {
-    std::visit(
-        Overloaded{
-            [&](const InitMessage& m) {
-                game_.side = m.side;
-                game_.unum = m.unum;
-                if (m.mode) game_.mode = *m.mode;
-                setSelf(m.side, m.unum, self_.goalie);
-            },
-            [&](const ReconnectMessage& m) {
-                game_.side = m.side;
-                if (m.mode) game_.mode = *m.mode;
-                setSelf(m.side, game_.unum, self_.goalie);
-            },
-            [&](const ServerParamMessage& m) { game_.server_param.apply(m.values); },
-            [&](const PlayerParamMessage& m) { game_.player_param.apply(m.values); },
-            [&](const PlayerTypeMessage& m) { game_.applyPlayerType(m); },
-            [&](const SenseBodyMessage& m) {
-                game_.advanceClock(m.time);
-                onSenseBody(m);
-            },
-            [&](const SeeMessage& m) { onSee(m); },
-            [&](const HearMessage& m) {
-                if (m.source == HearSource::Referee) {
-                    game_.applyReferee(m.event, m.play_mode, m.event_side, m.event_number);
-                }
-                onHear(m);
-            },
-            [&](const FullStateMessage& m) { onFullState(m); },
-            [&](const ChangePlayerTypeMessage& m) { onChangePlayerType(m); },
-            [&](const ScoreMessage& m) {
-                game_.our_score = m.our;
-                game_.their_score = m.opp;
-            },
-            [&](const auto&) {},
-        },
-        message);
+    std::visit(Overloaded{
+                   [&](const InitMessage& m) {
+                       game_.side = m.side;
+                       game_.unum = m.unum;
+                       if (m.mode) game_.mode = *m.mode;
+                       setSelf(m.side, m.unum, self_.goalie);
+                   },
+                   [&](const ReconnectMessage& m) {
+                       game_.side = m.side;
+                       if (m.mode) game_.mode = *m.mode;
+                       setSelf(m.side, game_.unum, self_.goalie);
+                   },
+                   [&](const ServerParamMessage& m) { game_.server_param.apply(m.values); },
+                   [&](const PlayerParamMessage& m) { game_.player_param.apply(m.values); },
+                   [&](const PlayerTypeMessage& m) { game_.applyPlayerType(m); },
+                   [&](const SenseBodyMessage& m) {
+                       game_.advanceClock(m.time);
+                       onSenseBody(m);
+                   },
+                   [&](const SeeMessage& m) { onSee(m); },
+                   [&](const HearMessage& m) {
+                       if (m.source == HearSource::Referee) {
+                           game_.applyReferee(m.event, m.play_mode, m.event_side, m.event_number);
+                       }
+                       onHear(m);
+                   },
+                   [&](const FullStateMessage& m) { onFullState(m); },
+                   [&](const ChangePlayerTypeMessage& m) { onChangePlayerType(m); },
+                   [&](const ScoreMessage& m) {
+                       game_.our_score = m.our;
+                       game_.their_score = m.opp;
+                   },
+                   [&](const auto&) {},
+               },
+               message);
 }
 
 void WorldModel::setSelf(Side side, int unum, bool goalie) {
@@ -138,25 +133,26 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
     // noise, so the neck we commanded is exact: keep it while it agrees with the report.
     double neck = self_.neck;
     if (m.turn_neck_count > last_turn_neck_count_ && last_turn_neck_) {
-        neck = std::clamp(neck + std::clamp(last_turn_neck_->moment, sp.minneckmoment, sp.maxneckmoment),
-                          sp.minneckang, sp.maxneckang);
+        neck = std::clamp(
+            neck + std::clamp(last_turn_neck_->moment, sp.minneckmoment, sp.maxneckmoment),
+            sp.minneckang, sp.maxneckang);
     }
     last_turn_neck_count_ = m.turn_neck_count;
     self_.neck = std::trunc(neck) == m.head_angle ? neck : untruncate(m.head_angle);
     self_.speed = m.speed_amount;
-    self_.vel = Vector2D::polar2vector(m.speed_amount,
-                                       AngleDeg(self_.head() + untruncate(m.speed_dir)));
+    self_.vel =
+        Vector2D::polar2vector(m.speed_amount, AngleDeg(self_.head() + untruncate(m.speed_dir)));
     // The reported velocity is after this step's decay: the step itself was vel / decay.
     const Vector2D step = self_.vel / type.player_decay;
     const bool collided = m.collision_ball || m.collision_player || m.collision_post;
     // Quantisation of speed (0.01) and direction (1 degree), scaled by 1/decay.
-    const double step_err = (0.006 + m.speed_amount * 0.009) / type.player_decay + (collided ? 0.3 : 0.0);
+    const double step_err =
+        (0.006 + m.speed_amount * 0.009) / type.player_decay + (collided ? 0.3 : 0.0);
     if (moved) {
         self_.pos = Vector2D(last_move_->x, last_move_->y);  // move takes our own frame
-        localizer_.setPose(self_.side == Side::Right ? Vector2D(-self_.pos.x, -self_.pos.y)
-                                                     : self_.pos,
-                           AngleDeg::normalize(self_.body + (self_.side == Side::Right ? 180.0 : 0.0)),
-                           0.02);
+        localizer_.setPose(
+            self_.side == Side::Right ? Vector2D(-self_.pos.x, -self_.pos.y) : self_.pos,
+            AngleDeg::normalize(self_.body + (self_.side == Side::Right ? 180.0 : 0.0)), 0.02);
     } else if (!already_stepped) {
         self_.pos += step;
         const Vector2D global_step = self_.side == Side::Right ? Vector2D(-step.x, -step.y) : step;
@@ -200,7 +196,8 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
         ball_filter_.reset(*spot, 0.01, {0.0, 0.0}, 1e-6);
     } else if (game_.mode != PlayMode::PlayOn && ball_filter_.valid()) {
         // Set plays: the ball lies still where the referee put it.
-        ball_filter_.reset(ball_filter_.pos(), std::pow(ball_filter_.posStdDev(), 2), {0.0, 0.0}, 1e-6);
+        ball_filter_.reset(ball_filter_.pos(), std::pow(ball_filter_.posStdDev(), 2), {0.0, 0.0},
+                           1e-6);
     } else if (kicked && ball_filter_.valid()) {
         // Our kick, through the one kick model: rate from the ball's distance and angle.
         const KickModel kick(sp, type);
@@ -208,8 +205,8 @@ void WorldModel::onSenseBody(const SenseBodyMessage& m) {
         const AngleDeg body_then(AngleDeg::normalize(self_.body - turn));
         const double rate = kick.kickRate(kicker, body_then, ball_filter_.pos());
         const Vector2D a = kick.accel(last_kick_->power, last_kick_->dir, body_then, rate);
-        const double noise = kick.noiseMax(last_kick_->power, kicker, body_then,
-                                           ball_filter_.pos(), ball_filter_.vel());
+        const double noise = kick.noiseMax(last_kick_->power, kicker, body_then, ball_filter_.pos(),
+                                           ball_filter_.vel());
         ball_filter_.predict(a, noise * noise / 2.0 + 0.0025);
     } else {
         ball_filter_.predict();
@@ -400,8 +397,8 @@ void WorldModel::updateBallFromSight(const SeeMessage& m) {
         obs.has_vel = true;
         obs.vel = self_.vel + unit * radial + perp * tangential;
         const double radial_sd = 0.02 * dist / std::sqrt(12.0) + std::fabs(radial) * 0.05;
-        const double tang_sd = 0.1 / std::sqrt(12.0) * M_PI / 180.0 * dist +
-                               std::fabs(tangential) * 0.05;
+        const double tang_sd =
+            0.1 / std::sqrt(12.0) * M_PI / 180.0 * dist + std::fabs(tangential) * 0.05;
         Eigen::Matrix2d R;
         R << unit.x, perp.x, unit.y, perp.y;
         Eigen::Matrix2d D = Eigen::Matrix2d::Zero();
@@ -442,10 +439,10 @@ void WorldModel::updatePlayersFromSight(const SeeMessage& m) {
                        ? self_.side
                        : (self_.side == Side::Left ? Side::Right : Side::Left);
         }
-        sights.push_back({&s, self_.pos + unit * dist, unit, dist,
-                          std::pow(uniformStdDev(range), 2) +
-                              std::pow(dist * kDirSd * M_PI / 180.0, 2) + 0.01,
-                          side, s.unum.value_or(0)});
+        sights.push_back(
+            {&s, self_.pos + unit * dist, unit, dist,
+             std::pow(uniformStdDev(range), 2) + std::pow(dist * kDirSd * M_PI / 180.0, 2) + 0.01,
+             side, s.unum.value_or(0)});
     }
 
     // Assign sights to tracked players, cheapest pairs first: a named match (same side and
@@ -467,8 +464,8 @@ void WorldModel::updatePlayersFromSight(const SeeMessage& m) {
                 pairs.push_back({-1.0, i, j});
                 continue;
             }
-            const double reach = 1.0 + 0.7 * std::min(p.pos_count, 15) +
-                                 2.5 * std::sqrt(s.var + p.pos_var);
+            const double reach =
+                1.0 + 0.7 * std::min(p.pos_count, 15) + 2.5 * std::sqrt(s.var + p.pos_var);
             if (d > reach) continue;
             pairs.push_back({d / reach, i, j});
         }
@@ -537,9 +534,12 @@ void WorldModel::updatePlayersFromSight(const SeeMessage& m) {
 bool WorldModel::inViewCone(const Vector2D& p, double margin_deg) const {
     const double half = [&] {
         switch (self_.view_width) {
-            case ViewWidth::Narrow: return 30.0;
-            case ViewWidth::Normal: return 60.0;
-            case ViewWidth::Wide: return 90.0;
+            case ViewWidth::Narrow:
+                return 30.0;
+            case ViewWidth::Normal:
+                return 60.0;
+            case ViewWidth::Wide:
+                return 90.0;
         }
         return 60.0;
     }();
@@ -558,7 +558,8 @@ void WorldModel::removeGhosts(const SeeMessage& m) {
                                       const double slack = std::sqrt(p.pos_var) * 2.0 + 1.0;
                                       if (d < 3.0 - slack * 0.0 && d < 2.0) return true;
                                       return d < 40.0 &&
-                                             inViewCone(p.pos, 5.0 + AngleDeg::rad2deg(slack / std::max(d, 1.0)));
+                                             inViewCone(p.pos, 5.0 + AngleDeg::rad2deg(
+                                                                         slack / std::max(d, 1.0)));
                                   }),
                    players_.end());
 }
@@ -618,8 +619,10 @@ void WorldModel::updateLines() {
     std::vector<double> opp_x, our_x;
     for (const PlayerObject& p : players_) {
         if (p.pos_count > 30) continue;
-        if (p.side == self_.side) our_x.push_back(p.pos.x);
-        else if (p.side != Side::Neutral) opp_x.push_back(p.pos.x);
+        if (p.side == self_.side)
+            our_x.push_back(p.pos.x);
+        else if (p.side != Side::Neutral)
+            opp_x.push_back(p.pos.x);
     }
     our_x.push_back(self_.pos.x);
     std::sort(opp_x.begin(), opp_x.end(), std::greater<double>());
@@ -659,8 +662,8 @@ void WorldModel::onChangePlayerType(const ChangePlayerTypeMessage& m) {
 void WorldModel::onFullState(const FullStateMessage& m) {
     if (!trust_fullstate_) return;
     // The server's truth: take it as is (for debugging and for training without noise).
-    ball_filter_.reset(toTeamFrame({m.ball_x, m.ball_y}), 1e-6,
-                       toTeamFrame({m.ball_vx, m.ball_vy}), 1e-6);
+    ball_filter_.reset(toTeamFrame({m.ball_x, m.ball_y}), 1e-6, toTeamFrame({m.ball_vx, m.ball_vy}),
+                       1e-6);
     ball_.pos = ball_filter_.pos();
     ball_.vel = ball_filter_.vel();
     ball_.pos_count = ball_.vel_count = ball_.seen_count = 0;
@@ -697,7 +700,8 @@ void WorldModel::onFullState(const FullStateMessage& m) {
 
 std::vector<const PlayerObject*> WorldModel::teammates() const {
     std::vector<const PlayerObject*> out;
-    for (const PlayerObject& p : players_) if (p.side == self_.side) out.push_back(&p);
+    for (const PlayerObject& p : players_)
+        if (p.side == self_.side) out.push_back(&p);
     return out;
 }
 

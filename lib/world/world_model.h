@@ -29,7 +29,7 @@ struct SelfObject {
     double neck = 0.0;  // relative to the body
     double head() const;
     int pos_count = 1000;
-    double pos_error = 1e3;   // bound from the localisation's particle spread
+    double pos_error = 1e3;  // bound from the localisation's particle spread
     double body_error = 180.0;
     double stamina = 8000.0, effort = 1.0, recovery = 1.0, capacity = 130600.0;
     double speed = 0.0;
@@ -59,7 +59,7 @@ struct PlayerObject {
     Side side = Side::Neutral;  // Neutral: team unknown
     int unum = 0;               // 0: unknown
     bool goalie = false;
-    int type = -1;              // -1: unknown
+    int type = -1;  // -1: unknown
     Vector2D pos{0.0, 0.0};
     Vector2D vel{0.0, 0.0};
     std::optional<double> body;  // global
@@ -79,7 +79,7 @@ struct PlayerObject {
 // before or after sense_body, cycles without a see, view widths changing, lost commands (the
 // sense_body counters tell whether a command was executed).
 class WorldModel {
-public:
+  public:
     WorldModel();
 
     GameState& game() { return game_; }
@@ -137,7 +137,7 @@ public:
     Vector2D toTeamFrame(const Vector2D& global) const;
     double toTeamFrameDir(double global_deg) const;
 
-private:
+  private:
     void updateSelfFromSight(const SeeMessage& m);
     void updateBallFromSight(const SeeMessage& m);
     void updatePlayersFromSight(const SeeMessage& m);
@@ -170,7 +170,8 @@ private:
     bool trust_fullstate_ = false;
     int last_see_time_ = -1;
     int stepped_by_see_ = -1;
-    PlayMode last_mode_ = PlayMode::BeforeKickOff;  // a see stepped the world to this cycle before its sense_body
+    PlayMode last_mode_ =
+        PlayMode::BeforeKickOff;  // a see stepped the world to this cycle before its sense_body
     mutable InterceptTable intercept_;
     mutable long intercept_generation_ = -1;
     long generation_ = 0;  // bumped by every sensor update

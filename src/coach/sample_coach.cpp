@@ -38,7 +38,8 @@ void SampleCoach::decide(std::vector<std::string>& commands) {
         const auto plan = assignTypes(g.player_types, g.server_param, g.player_param);
         for (int unum = 2; unum <= 11; ++unum) {
             if (plan[static_cast<std::size_t>(unum)] != 0) {
-                commands.push_back(command::changePlayerType(unum, plan[static_cast<std::size_t>(unum)]));
+                commands.push_back(
+                    command::changePlayerType(unum, plan[static_cast<std::size_t>(unum)]));
             }
         }
         types_assigned_ = true;

@@ -10,7 +10,7 @@ namespace ss2d {
 // players who run most (forwards and wide players first), within the server's limit of pt_max
 // players per type; the goalie keeps the default type.
 class SampleCoach final : public CoachAgent {
-public:
+  public:
     explicit SampleCoach(CoachConfig config) : CoachAgent(std::move(config)) {}
 
     // The uniform numbers in the order they get a faster type.
@@ -20,10 +20,10 @@ public:
     static std::array<int, 12> assignTypes(const PlayerTypes& types, const ServerParam& sp,
                                            const PlayerParam& pp);
 
-protected:
+  protected:
     void decide(std::vector<std::string>& commands) override;
 
-private:
+  private:
     bool types_assigned_ = false;
 };
 

@@ -64,14 +64,20 @@ struct Report {
     }
 };
 
-int ageBucket(int age) { return age <= 3 ? age : age <= 5 ? 5 : age <= 10 ? 10 : 99; }
+int ageBucket(int age) {
+    return age <= 3 ? age : age <= 5 ? 5 : age <= 10 ? 10 : 99;
+}
 
 std::string bucketName(int b) {
     switch (b) {
-        case 5: return "4-5";
-        case 10: return "6-10";
-        case 99: return ">10";
-        default: return std::to_string(b);
+        case 5:
+            return "4-5";
+        case 10:
+            return "6-10";
+        case 99:
+            return ">10";
+        default:
+            return std::to_string(b);
     }
 }
 
@@ -135,8 +141,9 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
         r.self_pos.add(self.pos.dist(true_self));
         r.body_dir.add(std::fabs(AngleDeg::normalize(self.body - wm.toTeamFrameDir(me->body))));
         if (std::getenv("WM_DEBUG")) {
-            std::printf("dbg %d seen=%d body_err=%.2f pos_err=%.3f spread=%.3f bspread=%.2f\n", g.time.cycle,
-                        self.pos_count, AngleDeg::normalize(self.body - wm.toTeamFrameDir(me->body)),
+            std::printf("dbg %d seen=%d body_err=%.2f pos_err=%.3f spread=%.3f bspread=%.2f\n",
+                        g.time.cycle, self.pos_count,
+                        AngleDeg::normalize(self.body - wm.toTeamFrameDir(me->body)),
                         self.pos.dist(true_self), self.pos_error, self.body_error);
         }
         r.self_vel.add(self.vel.dist(wm.toTeamFrame({me->vx, me->vy})));
@@ -151,8 +158,8 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
             if (b.seen_count == 0 && true_ball.dist(true_self) <= 20.0) {
                 r.ball_pos.add(err);
                 const auto n = ball_seen_cycles.size();
-                if (n >= 3 && ball_seen_cycles[n - 1] == cycle && ball_seen_cycles[n - 2] == cycle - 1 &&
-                    ball_seen_cycles[n - 3] == cycle - 2) {
+                if (n >= 3 && ball_seen_cycles[n - 1] == cycle &&
+                    ball_seen_cycles[n - 2] == cycle - 1 && ball_seen_cycles[n - 3] == cycle - 2) {
                     r.ball_vel.add(b.vel.dist(true_ball_vel));
                 }
             }
@@ -180,8 +187,9 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
                 const double err = p.pos.dist(wm.toTeamFrame({named->x, named->y}));
                 if (p.pos_count == 0) {
                     if (std::getenv("WM_PDEBUG")) {
-                        std::printf("pdbg d=%.1f err=%.2f ok=%d side=%d unum=%d\n", p.dist_from_self, err,
-                                    nearest == named, p.side == self.side, p.unum);
+                        std::printf("pdbg d=%.1f err=%.2f ok=%d side=%d unum=%d\n",
+                                    p.dist_from_self, err, nearest == named, p.side == self.side,
+                                    p.unum);
                     }
                     r.players_pos.add(err);
                     ++r.identity_total;
@@ -192,19 +200,21 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
         }
     }
     if (!any_fullstate) {
-        if (error) *error = path + ": no fullstate messages (record with server::fullstate_l/r=true)";
+        if (error)
+            *error = path + ": no fullstate messages (record with server::fullstate_l/r=true)";
         return false;
     }
     return true;
 }
 
 void print(const std::string& name, const Report& r) {
-    std::printf("%s: cycles=%ld self_pos_mean=%.4f self_pos_p95=%.4f body_dir_mean=%.3f "
-                "self_vel_mean=%.4f ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f "
-                "identified=%.3f\n",
-                name.c_str(), r.cycles, r.self_pos.mean(), r.self_pos.p95(), r.body_dir.mean(),
-                r.self_vel.mean(), r.ball_pos.mean(), r.ball_vel.mean(), r.players_pos.mean(),
-                r.identity_total ? double(r.identified) / double(r.identity_total) : 0.0);
+    std::printf(
+        "%s: cycles=%ld self_pos_mean=%.4f self_pos_p95=%.4f body_dir_mean=%.3f "
+        "self_vel_mean=%.4f ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f "
+        "identified=%.3f\n",
+        name.c_str(), r.cycles, r.self_pos.mean(), r.self_pos.p95(), r.body_dir.mean(),
+        r.self_vel.mean(), r.ball_pos.mean(), r.ball_vel.mean(), r.players_pos.mean(),
+        r.identity_total ? double(r.identified) / double(r.identity_total) : 0.0);
 }
 
 }  // namespace
@@ -249,18 +259,20 @@ int main(int argc, char** argv) {
         total.merge(r);
     }
     std::printf("ball_pos by cycles since seen:");
-    for (const auto& [k, s] : total.ball_by_age) std::printf(" %s:%.3f(n=%zu)", bucketName(k).c_str(), s.mean(), s.v.size());
+    for (const auto& [k, s] : total.ball_by_age)
+        std::printf(" %s:%.3f(n=%zu)", bucketName(k).c_str(), s.mean(), s.v.size());
     std::printf("\nplayers_pos by cycles since seen:");
-    for (const auto& [k, s] : total.players_by_age) std::printf(" %s:%.3f(n=%zu)", bucketName(k).c_str(), s.mean(), s.v.size());
+    for (const auto& [k, s] : total.players_by_age)
+        std::printf(" %s:%.3f(n=%zu)", bucketName(k).c_str(), s.mean(), s.v.size());
     std::printf("\n");
     print("total", total);
-    std::printf("self_pos_mean=%.4f self_pos_p95=%.4f body_dir_mean=%.3f self_vel_mean=%.4f "
-                "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f identified=%.3f "
-                "recovery_mean=%.4f cycles=%ld\n",
-                total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(),
-                total.self_vel.mean(), total.ball_pos.mean(), total.ball_vel.mean(),
-                total.players_pos.mean(),
-                total.identity_total ? double(total.identified) / double(total.identity_total) : 0.0,
-                total.recovery.mean(), total.cycles);
+    std::printf(
+        "self_pos_mean=%.4f self_pos_p95=%.4f body_dir_mean=%.3f self_vel_mean=%.4f "
+        "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f identified=%.3f "
+        "recovery_mean=%.4f cycles=%ld\n",
+        total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(), total.self_vel.mean(),
+        total.ball_pos.mean(), total.ball_vel.mean(), total.players_pos.mean(),
+        total.identity_total ? double(total.identified) / double(total.identity_total) : 0.0,
+        total.recovery.mean(), total.cycles);
     return failures == 0 ? 0 : 1;
 }

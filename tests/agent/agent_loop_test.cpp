@@ -21,11 +21,11 @@ namespace ss2d {
 namespace {
 
 class TestPlayer final : public PlayerAgent {
-public:
+  public:
     explicit TestPlayer(PlayerConfig c) : PlayerAgent(std::move(c)) {}
     int cycles_seen = 0;
 
-protected:
+  protected:
     void onMessage(const PlayerMessage& m) override {
         if (std::holds_alternative<SenseBodyMessage>(m)) ++cycles_seen;
     }
@@ -34,7 +34,7 @@ protected:
 
 // A UDP socket on 127.0.0.1 with an ephemeral port.
 class FakeSocket {
-public:
+  public:
     FakeSocket() {
         fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
         sockaddr_in a{};
@@ -68,7 +68,7 @@ public:
     }
     const sockaddr_in& peer() const { return peer_; }
 
-private:
+  private:
     int fd_ = -1;
     int port_ = 0;
     sockaddr_in peer_{};
@@ -92,7 +92,7 @@ const char* kSenseBody =
     "(focus_point 0 0))";
 
 TEST(AgentLoop, ConnectsLearnsThePortSkipsBadInputAndLeavesWhenTheServerDies) {
-    FakeSocket welcome;  // the well-known port
+    FakeSocket welcome;    // the well-known port
     FakeSocket dedicated;  // the port the server answers from, as rcssserver does
     TestPlayer player(localConfig(welcome.port()));
     auto result = std::async(std::launch::async, [&] { return player.run(); });
@@ -102,10 +102,10 @@ TEST(AgentLoop, ConnectsLearnsThePortSkipsBadInputAndLeavesWhenTheServerDies) {
     const sockaddr_in client = welcome.peer();
     dedicated.sendTo(client, "(init l 3 before_kick_off)");
     dedicated.sendTo(client, "(server_param (synch_mode 0))");
-    dedicated.sendTo(client, "(sense_body 1 (view_mode high");       // truncated
-    dedicated.sendTo(client, "(no_such_message 1 2 3)");             // unknown
-    dedicated.sendTo(client, "(no_such_message 4 5 6)");             // same kind again
-    dedicated.sendTo(client, std::string(9000, 'x'));                // oversized garbage
+    dedicated.sendTo(client, "(sense_body 1 (view_mode high");  // truncated
+    dedicated.sendTo(client, "(no_such_message 1 2 3)");        // unknown
+    dedicated.sendTo(client, "(no_such_message 4 5 6)");        // same kind again
+    dedicated.sendTo(client, std::string(9000, 'x'));           // oversized garbage
     dedicated.sendTo(client, kSenseBody);
 
     // No see has come yet, so the player waits --see-wait-ms, then decides; the command must

@@ -39,8 +39,8 @@ TEST(PlayerOptions, DefaultsMatchALocalServer) {
 
 TEST(PlayerOptions, ReadsEveryOption) {
     auto r = player({"--host", "localhost", "--port", "7000", "--team", "HELIOS_x-1", "--goalie",
-                     "--client-version", "18", "--log-dir", "/tmp", "--debug",
-                     "--offline-logging", "--unum", "4", "--see-wait-ms", "30", "--use-fullstate"});
+                     "--client-version", "18", "--log-dir", "/tmp", "--debug", "--offline-logging",
+                     "--unum", "4", "--see-wait-ms", "30", "--use-fullstate"});
     ASSERT_TRUE(r.config);
     const PlayerConfig& c = *r.config;
     EXPECT_EQ(c.host, "localhost");

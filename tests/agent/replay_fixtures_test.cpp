@@ -49,7 +49,8 @@ std::vector<Fixture> fixtures() {
     for (const auto& e : fs::directory_iterator(dir)) {
         if (e.path().extension() == ".ocl") out.push_back(describe(e.path()));
     }
-    std::sort(out.begin(), out.end(), [](const Fixture& a, const Fixture& b) { return a.path < b.path; });
+    std::sort(out.begin(), out.end(),
+              [](const Fixture& a, const Fixture& b) { return a.path < b.path; });
     return out;
 }
 
@@ -61,9 +62,9 @@ TEST(ReplayFixtures, EveryRecordingReplaysByteForByte) {
     for (const Fixture& f : all) {
         ASSERT_FALSE(f.team.empty()) << f.path << ": no team= in the header";
         std::string cmd = bin + (f.coach ? "/sample_coach" : "/sample_player") +
-                          " --offline-client-mode --offline-log '" + f.path.string() +
-                          "' --team " + f.team + " --log-dir '" + out_dir + "'" +
-                          (f.goalie ? " --goalie" : "") + " 2>&1";
+                          " --offline-client-mode --offline-log '" + f.path.string() + "' --team " +
+                          f.team + " --log-dir '" + out_dir + "'" + (f.goalie ? " --goalie" : "") +
+                          " 2>&1";
         const int status = std::system(cmd.c_str());
         ASSERT_TRUE(WIFEXITED(status)) << cmd;
         EXPECT_EQ(WEXITSTATUS(status), 0)

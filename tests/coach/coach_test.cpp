@@ -33,7 +33,8 @@ TEST(SampleCoach, FastestTypesGoToTheForwardsOncePerType) {
     EXPECT_EQ(plan[11], 3);
     EXPECT_EQ(plan[10], 1);
     EXPECT_EQ(plan[1], 0);  // the goalie keeps the default
-    for (int unum = 2; unum <= 9; ++unum) EXPECT_EQ(plan[static_cast<std::size_t>(unum)], 0) << unum;
+    for (int unum = 2; unum <= 9; ++unum)
+        EXPECT_EQ(plan[static_cast<std::size_t>(unum)], 0) << unum;
 }
 
 TEST(SampleCoach, PtMaxAllowsATypeTwice) {

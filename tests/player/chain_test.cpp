@@ -94,7 +94,7 @@ TEST(FieldEvaluator, OffensiveRiskFallsWithTheOpponentsDistance) {
 TEST(ChainSearch, PressedInMidfieldItPassesToTheFreeForward) {
     Fixture f;
     State s = f.holding(-10.0, 0.0);
-    s.theirs.push_back(f.opp(4, -8.0, 3.0));   // closing in on the holder
+    s.theirs.push_back(f.opp(4, -8.0, 3.0));  // closing in on the holder
     s.theirs.push_back(f.opp(5, -8.0, -3.0));
     s.ours.push_back(f.mate(9, 12.0, 10.0));  // free, further up
     ChainSearch search;

@@ -38,8 +38,9 @@ TEST(CoachWorld, OurTypesFromTheServerTheirsFromHowTheyRun) {
     w.game().team_name = "Ours";
     feed(w, "(init l ok)");
     // Type 3 tops out slower than type 0 (after-decay speed realSpeedMax * decay: 0.368 vs 0.4).
-    feed(w, "(player_type (id 3) (player_speed_max 1.05) (player_decay 0.45) (dash_power_rate 0.0045) "
-            "(effort_max 1))");
+    feed(w,
+         "(player_type (id 3) (player_speed_max 1.05) (player_decay 0.45) (dash_power_rate 0.0045) "
+         "(effort_max 1))");
     feed(w, "(change_player_type 4 3)");
     EXPECT_EQ(w.teammate(4).type, 3);
     feed(w, "(change_player_type 7)");

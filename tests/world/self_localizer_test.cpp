@@ -11,7 +11,9 @@
 namespace ss2d {
 namespace {
 
-double quantize(double v, double q) { return std::rint(v / q) * q; }
+double quantize(double v, double q) {
+    return std::rint(v / q) * q;
+}
 
 // What rcssserver would send to a player at `pos` with head direction `head`, for every
 // landmark within a 120 degree view: quantised distances (step 0.01) and rounded directions,

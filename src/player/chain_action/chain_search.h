@@ -12,11 +12,11 @@ namespace ss2d::chain {
 // next, by every generator, until the depth, node or time budget runs out; the best chain ever
 // evaluated wins and its first action is the one to execute.
 class ChainSearch {
-public:
+  public:
     struct Options {
         int max_depth = 3;
-        int max_nodes = 400;       // states evaluated
-        double max_ms = 15.0;      // thread CPU time
+        int max_nodes = 400;   // states evaluated
+        double max_ms = 15.0;  // thread CPU time
     };
     struct Result {
         std::vector<Action> path;  // empty: nothing found
@@ -31,7 +31,7 @@ public:
 
     Result search(const State& root, const Context& ctx) const;
 
-private:
+  private:
     std::vector<std::unique_ptr<Generator>> generators_;
     FieldEvaluator evaluator_;
     Options options_;

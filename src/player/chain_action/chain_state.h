@@ -41,12 +41,12 @@ std::string kindName(Kind k);
 // One step of a plan: what the holder does, and what the planner expects of it.
 struct Action {
     Kind kind = Kind::Hold;
-    int from = 0;          // the holder
-    int to = 0;            // the receiver (passes), else the holder
-    Vector2D target;       // where the ball goes (receive point, dribble end, goal point)
+    int from = 0;              // the holder
+    int to = 0;                // the receiver (passes), else the holder
+    Vector2D target;           // where the ball goes (receive point, dribble end, goal point)
     double first_speed = 0.0;  // ball speed right after the kick (0 for hold)
-    int duration = 0;      // cycles until the receiver controls the ball
-    int safety_margin = 0; // cycles the fastest opponent arrives after (≥ 1 to be generated)
+    int duration = 0;          // cycles until the receiver controls the ball
+    int safety_margin = 0;     // cycles the fastest opponent arrives after (≥ 1 to be generated)
 };
 
 }  // namespace ss2d::chain

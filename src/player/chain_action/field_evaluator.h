@@ -12,7 +12,7 @@ namespace ss2d::chain {
 // cycles the fastest opponent needs to reach the ball holder: the nearer, the riskier (seven
 // descending values; beyond them no penalty). A shot that no one can stop is worth most.
 class FieldEvaluator {
-public:
+  public:
     struct Weights {
         double goal_bonus_radius = 40.0;  // metres from the goal where the bonus starts
         std::array<double, 7> ore = {30.0, 22.0, 15.0, 10.0, 6.0, 3.0, 1.0};
@@ -29,7 +29,7 @@ public:
     double offensiveRisk(const State& s, const Context& ctx) const;
     const Weights& weights() const { return w_; }
 
-private:
+  private:
     Weights w_;
 };
 

@@ -36,13 +36,20 @@ std::vector<Player> advanceOpponents(const std::vector<Player>& theirs, const Ve
 
 std::string kindName(Kind k) {
     switch (k) {
-        case Kind::Pass: return "pass";
-        case Kind::LeadPass: return "lead_pass";
-        case Kind::ThroughPass: return "through_pass";
-        case Kind::Dribble: return "dribble";
-        case Kind::Shoot: return "shoot";
-        case Kind::Hold: return "hold";
-        case Kind::Clear: return "clear";
+        case Kind::Pass:
+            return "pass";
+        case Kind::LeadPass:
+            return "lead_pass";
+        case Kind::ThroughPass:
+            return "through_pass";
+        case Kind::Dribble:
+            return "dribble";
+        case Kind::Shoot:
+            return "shoot";
+        case Kind::Hold:
+            return "hold";
+        case Kind::Clear:
+            return "clear";
     }
     return "?";
 }
@@ -91,7 +98,8 @@ int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D&
     return first;
 }
 
-void PassGenerator::generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const {
+void PassGenerator::generate(const State& s, const Context& ctx,
+                             std::vector<Candidate>& out) const {
     const BallModel& ball = ctx.ball();
     for (const Player& r : s.ours) {
         if (r.unum == s.holder || r.pos_count > 5) continue;
@@ -102,7 +110,8 @@ void PassGenerator::generate(const State& s, const Context& ctx, std::vector<Can
         std::vector<Point> points{{r.pos, Kind::Pass}};
         for (double ang : {-45.0, 0.0, 45.0}) {
             for (double d : {3.0, 6.0}) {
-                points.push_back({r.pos + Vector2D::polar2vector(d, AngleDeg(ang)), Kind::LeadPass});
+                points.push_back(
+                    {r.pos + Vector2D::polar2vector(d, AngleDeg(ang)), Kind::LeadPass});
             }
         }
         points.push_back({r.pos + Vector2D(12.0, 0.0), Kind::ThroughPass});
@@ -177,7 +186,8 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
     }
 }
 
-void ShootGenerator::generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const {
+void ShootGenerator::generate(const State& s, const Context& ctx,
+                              std::vector<Candidate>& out) const {
     const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
     if (s.ball.dist(goal) > 28.0) return;
     const double half = ctx.sp().goal_width * 0.5 - 0.7;
@@ -208,7 +218,8 @@ void HoldGenerator::generate(const State& s, const Context&, std::vector<Candida
     out.push_back(std::move(c));
 }
 
-void ClearGenerator::generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const {
+void ClearGenerator::generate(const State& s, const Context& ctx,
+                              std::vector<Candidate>& out) const {
     // Only under pressure: an opponent gets to the ball within two cycles.
     bool pressed = false;
     for (const Player& o : s.theirs) pressed = pressed || ctx.reachCycles(o, s.ball) <= 2;

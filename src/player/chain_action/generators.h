@@ -15,7 +15,7 @@ struct Candidate {
 
 // What every generator may use: parameters, the ball model, and the reach test.
 class Context {
-public:
+  public:
     explicit Context(const ServerParam& sp);
 
     const ServerParam& sp() const { return sp_; }
@@ -29,7 +29,7 @@ public:
     int opponentReach(const State& s, const Vector2D& from, const Vector2D& to, double first_speed,
                       int steps) const;
 
-private:
+  private:
     ServerParam sp_;
     BallModel ball_;
 };
@@ -37,10 +37,11 @@ private:
 // An action generator proposes actions for the holder in state `s` and predicts their
 // outcome. Add a generator by deriving from this and registering it with the search.
 class Generator {
-public:
+  public:
     virtual ~Generator() = default;
     virtual const char* name() const = 0;
-    virtual void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const = 0;
+    virtual void generate(const State& s, const Context& ctx,
+                          std::vector<Candidate>& out) const = 0;
 };
 
 // Passes to each teammate: direct (to his feet), lead (ahead of him, toward goal), through (into
@@ -48,14 +49,14 @@ public:
 // pass is kept only if every opponent arrives later than the receiver on every cycle of the
 // ball's path.
 class PassGenerator final : public Generator {
-public:
+  public:
     const char* name() const override { return "pass"; }
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
 
 // Short dribbles: the holder pushes the ball ahead and runs after it, in several directions.
 class DribbleGenerator final : public Generator {
-public:
+  public:
     const char* name() const override { return "dribble"; }
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
@@ -63,21 +64,21 @@ public:
 // Shots at points along the goal mouth, at full speed, that no opponent (goalie included)
 // reaches before the ball crosses the line.
 class ShootGenerator final : public Generator {
-public:
+  public:
     const char* name() const override { return "shoot"; }
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
 
 // Keep the ball where it is (a plan may end here).
 class HoldGenerator final : public Generator {
-public:
+  public:
     const char* name() const override { return "hold"; }
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
 
 // Kick it long and wide, away from our goal: the last resort under pressure.
 class ClearGenerator final : public Generator {
-public:
+  public:
     const char* name() const override { return "clear"; }
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
