@@ -45,8 +45,8 @@ ActionContext::ActionContext(const WorldModel& world)
     }
 }
 
-ActionContext::ActionContext(const ServerParam& sp, const PlayerType& type,
-                             const PlayerState& self, const BallState& ball)
+ActionContext::ActionContext(const ServerParam& sp, const PlayerType& type, const PlayerState& self,
+                             const BallState& ball)
     : sp_(&sp), type_(type), player_(sp, type), kick_(sp, type), self_(self), ball_(ball) {}
 
 }  // namespace ss2d

@@ -17,13 +17,13 @@ namespace ss2d {
 
 // An opponent as the kick skills see him: where he will be and how far he reaches.
 struct Threat {
-    Vector2D pos;          // predicted position next cycle
+    Vector2D pos;           // predicted position next cycle
     double radius = 1.085;  // kickable area of his type
     double step = 0.6;      // how much further he may get each cycle (his dash accel)
 };
 
 class ActionContext {
-public:
+  public:
     // `world` must outlive the context (it keeps a reference to the parameters).
     explicit ActionContext(const WorldModel& world);
     // For tests: explicit parameters and states.
@@ -46,7 +46,7 @@ public:
     const std::vector<Threat>& threats() const { return threats_; }
     void setThreats(std::vector<Threat> t) { threats_ = std::move(t); }
 
-private:
+  private:
     const ServerParam* sp_;
     PlayerType type_;
     PlayerModel player_;

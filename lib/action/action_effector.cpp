@@ -96,7 +96,8 @@ EffectPrediction predictEffect(const WorldModel& world, const CommandBuffer& com
     return predictEffect(world, parsePlayerCommands(commands.compose()));
 }
 
-EffectPrediction predictIdle(const WorldModel& world) { return predictEffect(world, std::vector<PlayerCommand>{});
+EffectPrediction predictIdle(const WorldModel& world) {
+    return predictEffect(world, std::vector<PlayerCommand>{});
 }
 
 }  // namespace ss2d

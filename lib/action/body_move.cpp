@@ -33,17 +33,25 @@ bool TurnToPoint::execute(const WorldModel& world, CommandBuffer& commands) cons
 
 PlayerState applyMove(const PlayerModel& pm, const PlayerState& s, const MoveStep& m) {
     switch (m.kind) {
-        case MoveStep::Turn: return pm.turn(s, m.moment);
-        case MoveStep::Dash: return pm.dash(s, m.power, m.dir);
-        default: return pm.idle(s);
+        case MoveStep::Turn:
+            return pm.turn(s, m.moment);
+        case MoveStep::Dash:
+            return pm.dash(s, m.power, m.dir);
+        default:
+            return pm.idle(s);
     }
 }
 
 bool sendMove(const MoveStep& m, CommandBuffer& commands) {
     switch (m.kind) {
-        case MoveStep::Turn: commands.setBody(command::turn(m.moment)); return true;
-        case MoveStep::Dash: commands.setBody(command::dash(m.power, m.dir)); return true;
-        default: return false;
+        case MoveStep::Turn:
+            commands.setBody(command::turn(m.moment));
+            return true;
+        case MoveStep::Dash:
+            commands.setBody(command::dash(m.power, m.dir));
+            return true;
+        default:
+            return false;
     }
 }
 
@@ -53,7 +61,7 @@ double GoToPoint::powerCap(const PlayerModel& pm, const ServerParam& sp,
                              ? opt_.stamina_floor
                              : sp.recover_dec_thr * sp.stamina_max + kStaminaMargin;
     double cap = opt_.max_power;
-    if (s.stamina - cap < floor) {
+    if (floor > 0.0 && s.stamina - cap < floor) {
         // Spend no more than the recovery gives back each cycle.
         cap = std::min(cap, std::max(0.0, pm.stamina().sustainableNeed(s)));
     }

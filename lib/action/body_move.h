@@ -37,13 +37,13 @@ struct TurnToPoint {
 };
 
 struct GoToOptions {
-    double tolerance = 0.5;   // arrived within this distance
+    double tolerance = 0.5;    // arrived within this distance
     double max_power = 100.0;  // dash power cap
     bool back_dash = true;
     bool omni_dash = true;
     double omni_max_dist = 4.0;  // side dashes only for short distances
     // Dash only what the recovery replaces below this stamina; < 0: recover_dec_thr
-    // * stamina_max plus a margin, so that recovery is never lost.
+    // * stamina_max plus a margin, so that recovery is never lost; 0: no reserve.
     double stamina_floor = -1.0;
 };
 
@@ -65,7 +65,7 @@ struct GoPlan {
 };
 
 class GoToPoint {
-public:
+  public:
     static constexpr double kDashDirLimit = 20.0;  // larger errors are turned away first
     static constexpr int kMaxCycles = 100;
 
@@ -88,7 +88,7 @@ public:
     // Sends the first command of the plan; false when arrived (or inertia arrives).
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
 
-private:
+  private:
     double powerCap(const PlayerModel& pm, const ServerParam& sp, const PlayerState& s) const;
 
     Vector2D target_;

@@ -25,7 +25,8 @@ std::optional<DribblePlan> Dribble::plan(const ActionContext& ctx) const {
         const Vector2D ball1 = b0.pos + b0.vel;
         const double d1 = ball1.dist(self1);
         double margin = 1e3;
-        for (const Threat& t : ctx.threats()) margin = std::min(margin, ball1.dist(t.pos) - t.radius);
+        for (const Threat& t : ctx.threats())
+            margin = std::min(margin, ball1.dist(t.pos) - t.radius);
         if (d1 < ctx.kickableArea() - 0.15 && d1 > pm.size() + bm.size() && margin > 0.0) {
             DribblePlan p;
             p.kind = DribblePlan::Turn;
@@ -63,7 +64,8 @@ std::optional<DribblePlan> Dribble::plan(const ActionContext& ctx) const {
         for (int t = 1; t <= n + 1 && ok; ++t) {
             ball_pos += vel;
             vel *= bm.decay();
-            if (t <= n && ball_pos.dist(self_path[static_cast<std::size_t>(t)]) < collide) ok = false;
+            if (t <= n && ball_pos.dist(self_path[static_cast<std::size_t>(t)]) < collide)
+                ok = false;
             if (std::fabs(ball_pos.x) > ServerParam::PITCH_HALF_LENGTH - 0.5 ||
                 std::fabs(ball_pos.y) > ServerParam::PITCH_HALF_WIDTH - 0.5) {
                 ok = false;
@@ -96,8 +98,12 @@ bool Dribble::execute(const WorldModel& world, CommandBuffer& commands) const {
     const auto p = plan(ctx);
     if (!p) return false;
     switch (p->kind) {
-        case DribblePlan::Kick: sendKick(p->kick, commands); return true;
-        case DribblePlan::Turn: commands.setBody(command::turn(p->moment)); return true;
+        case DribblePlan::Kick:
+            sendKick(p->kick, commands);
+            return true;
+        case DribblePlan::Turn:
+            commands.setBody(command::turn(p->moment));
+            return true;
         case DribblePlan::Hold: {
             HoldBall hold;
             hold.table = table;

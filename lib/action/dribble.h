@@ -21,9 +21,9 @@ namespace ss2d {
 
 struct DribblePlan {
     enum Kind { Kick, Turn, Hold } kind = Kick;
-    KickSolution kick;  // Kick
-    int dashes = 0;     // dashes planned after the kick
-    Vector2D meet;      // where the ball is met again (Kick)
+    KickSolution kick;    // Kick
+    int dashes = 0;       // dashes planned after the kick
+    Vector2D meet;        // where the ball is met again (Kick)
     double moment = 0.0;  // Turn
 };
 

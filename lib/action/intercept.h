@@ -32,7 +32,7 @@ struct InterceptPlan {
 };
 
 class Intercept {
-public:
+  public:
     explicit Intercept(InterceptOptions options = {}) : opt_(options) {}
 
     // Reach point on `ball_path` (ball_path[k]: the ball at cycle k) for control radius
@@ -45,7 +45,7 @@ public:
     // False when the ball is already within reach or out of reach within the horizon.
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
 
-private:
+  private:
     InterceptOptions opt_;
 };
 

@@ -59,8 +59,8 @@ std::optional<std::pair<Vector2D, KickSolution>> HoldBall::plan(const ActionCont
         const bool stays = p2.dist(self2) < km.kickableArea() - 0.15 &&
                            p2.dist(self2) > ctx.player().size() + ctx.ballModel().size() + 0.05;
         const double toward = std::cos(((p - self1).th() - face_dir).radian());
-        const double score = std::min(margin, 4.0) + (stays ? 0.6 : 0.0) - 0.5 * u.r() * bdecay +
-                             0.15 * toward + 0.1 * g.rate / 0.027;
+        const double score = 1.5 * std::min(margin, 3.0) + (stays ? 0.6 : 0.0) -
+                             0.5 * u.r() * bdecay + 0.15 * toward + 0.1 * g.rate / 0.027;
         if (score > best) {
             if (auto cmd = km.commandFor(ball.vel, u, self.body, rate)) {
                 best = score;

@@ -48,6 +48,7 @@ KickTable::KickTable(const ServerParam& sp, const PlayerType& type, Config confi
             s.rel = Vector2D::polar2vector(r, a);
             s.dist = r;
             s.rate = kick_.kickRate(r, a.degree());
+            s.accel_max = kick_.maxAccel(s.rate);
             states_.push_back(s);
         }
     }
@@ -121,18 +122,25 @@ std::optional<KickSequence> KickTable::search(const KickRequest& q) const {
         double margin;
         double cost;  // noise of the first kick
     };
+    // The grid turned with the body, once per search.
+    std::vector<Vector2D> offsets(states_.size());
+    const double c = q.body.cos(), sn = q.body.sin();
+    for (std::size_t i = 0; i < states_.size(); ++i) {
+        const Vector2D& r = states_[i].rel;
+        offsets[i] = Vector2D(r.x * c - r.y * sn, r.x * sn + r.y * c);
+    }
     std::vector<First> firsts;
     firsts.reserve(states_.size());
     for (std::size_t i = 0; i < states_.size(); ++i) {
-        const Vector2D p = self1 + states_[i].rel.rotatedVector(q.body);
+        const Vector2D p = self1 + offsets[i];
         const Vector2D u1 = p - q.ball_pos;
         if (!reachable(q.ball_vel, u1, amax0) || !inPitch(p)) continue;
         const double margin = threatMargin(q.threats, p, 1);
         if (margin <= 0.0) continue;
         const double power = std::min(kick_.maxPower(), (u1 - q.ball_vel).r() / rate0);
         const Vector2D rel0 = (q.ball_pos - q.self_pos).rotatedVector(-q.body);
-        firsts.push_back({i, p, u1, u1 * bdecay, margin,
-                          noise(power, rel0.r(), rel0, q.ball_vel.r())});
+        firsts.push_back(
+            {i, p, u1, u1 * bdecay, margin, noise(power, rel0.r(), rel0, q.ball_vel.r())});
     }
 
     // ---- Two kicks. ----
@@ -141,7 +149,7 @@ std::optional<KickSequence> KickTable::search(const KickRequest& q) const {
         const First* pick = nullptr;
         for (const First& f : firsts) {
             const KickGridState& g = states_[f.state];
-            const double amax = kick_.maxAccel(g.rate);
+            const double amax = g.accel_max;
             if (reachable(f.vel, target, amax)) {
                 const double power = std::min(kick_.maxPower(), (target - f.vel).r() / g.rate);
                 const double cost = f.cost + noise(power, g.dist, g.rel, f.vel.r()) -
@@ -173,22 +181,27 @@ std::optional<KickSequence> KickTable::search(const KickRequest& q) const {
         double best_cost = 1e9;
         KickSequence pick;
         for (const First& f : firsts) {
-            const double amax1 = kick_.maxAccel(states_[f.state].rate);
-            for (const KickGridState& g : states_) {
-                const Vector2D p2 = self2 + g.rel.rotatedVector(q.body);
+            const double amax1 = states_[f.state].accel_max;
+            for (std::size_t m = 0; m < states_.size(); ++m) {
+                const KickGridState& g = states_[m];
+                const Vector2D p2 = self2 + offsets[m];
                 const Vector2D u2 = p2 - f.pos;
                 if (!reachable(f.vel, u2, amax1)) continue;
                 const Vector2D v2 = u2 * bdecay;
-                const double amax2 = kick_.maxAccel(g.rate);
+                const double amax2 = g.accel_max;
                 const bool ok = reachable(v2, target, amax2);
-                if (!ok && best_speed[3].speed >= speed) continue;
+                // Unreached: only a candidate if it could beat the fastest so far.
+                if (!ok && (best_speed[3].speed >= speed ||
+                            std::sqrt(v2.r2()) + amax2 <= best_speed[3].speed)) {
+                    continue;
+                }
                 if (!inPitch(p2)) continue;
                 const double margin = std::min(f.margin, threatMargin(q.threats, p2, 2));
                 if (margin <= 0.0) continue;
                 if (ok) {
                     const double power = std::min(kick_.maxPower(), (target - v2).r() / g.rate);
-                    const double cost = f.cost + noise(power, g.dist, g.rel, v2.r()) -
-                                        0.05 * std::min(margin, 3.0);
+                    const double cost =
+                        f.cost + noise(power, g.dist, g.rel, v2.r()) - 0.05 * std::min(margin, 3.0);
                     if (cost < best_cost) {
                         best_cost = cost;
                         pick.kicks = 3;

@@ -29,6 +29,7 @@ struct KickGridState {
     Vector2D rel;  // body frame: x forward, y to the right
     double dist = 0.0;
     double rate = 0.0;
+    double accel_max = 0.0;  // longest acceleration a kick from here gives
 };
 
 struct KickRequest {
@@ -52,7 +53,7 @@ struct KickSequence {
 };
 
 class KickTable {
-public:
+  public:
     struct Config {
         double inner_margin = 0.1;   // beyond player_size + ball_size
         double outer_margin = 0.15;  // inside the kickable area
@@ -78,7 +79,7 @@ public:
     bool oneKickReaches(const Vector2D& self_pos, AngleDeg body, const Vector2D& ball_pos,
                         const Vector2D& ball_vel, const Vector2D& target_vel) const;
 
-private:
+  private:
     KickModel kick_;
     BallModel ball_;
     double player_decay_;
@@ -88,6 +89,7 @@ private:
 };
 
 // A request from the current situation (self, ball, threats of the context).
-KickRequest makeKickRequest(const ActionContext& ctx, AngleDeg dir, double speed, int max_kicks = 3);
+KickRequest makeKickRequest(const ActionContext& ctx, AngleDeg dir, double speed,
+                            int max_kicks = 3);
 
 }  // namespace ss2d

@@ -10,9 +10,12 @@ namespace ss2d {
 
 double viewHalfWidth(ViewWidth w) {
     switch (w) {
-        case ViewWidth::Narrow: return 30.0;
-        case ViewWidth::Normal: return 60.0;
-        case ViewWidth::Wide: return 90.0;
+        case ViewWidth::Narrow:
+            return 30.0;
+        case ViewWidth::Normal:
+            return 60.0;
+        case ViewWidth::Wide:
+            return 90.0;
     }
     return 60.0;
 }
@@ -112,14 +115,16 @@ bool NeckBallAndPlayers::execute(const WorldModel& world, CommandBuffer& command
 ViewWidth chooseViewWidth(const WorldModel& world) {
     const BallObject& ball = world.ball();
     if (!ball.known() || ball.seen_count > 5) return ViewWidth::Wide;
+    // From the positions: dist_from_self lags a cycle behind a trusted fullstate.
+    const double dist = ball.pos.dist(world.self().pos);
     if (world.game().mode != PlayMode::PlayOn) {
-        return ball.dist_from_self < 20.0 ? ViewWidth::Normal : ViewWidth::Wide;
+        return dist < 20.0 ? ViewWidth::Normal : ViewWidth::Wide;
     }
     const int mine = world.selfInterceptCycle();
     const InterceptResult* opp = world.fastestOpponent();
-    const bool contested = mine <= 3 || (opp && opp->cycle <= 3 && ball.dist_from_self < 25.0);
-    if (ball.dist_from_self < 15.0 || contested) return ViewWidth::Narrow;
-    if (ball.dist_from_self < 40.0) return ViewWidth::Normal;
+    const bool contested = mine <= 3 || (opp && opp->cycle <= 3 && dist < 25.0);
+    if (dist < 15.0 || contested) return ViewWidth::Narrow;
+    if (dist < 40.0) return ViewWidth::Normal;
     return ViewWidth::Wide;
 }
 

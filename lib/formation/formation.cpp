@@ -13,8 +13,7 @@
 namespace ss2d {
 
 const std::vector<std::string>& formationRoleNames() {
-    static const std::vector<std::string> kNames = {"G",  "CB", "SB", "DH",
-                                                    "OH", "SH", "SF", "CF"};
+    static const std::vector<std::string> kNames = {"G", "CB", "SB", "DH", "OH", "SH", "SF", "CF"};
     return kNames;
 }
 
@@ -31,7 +30,8 @@ std::string at(int line) {
 // Shortest text that reads back to the same double, never in exponent form.
 std::string formatNumber(double v) {
     std::array<char, 512> buf{};
-    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed);
+    const auto res =
+        std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed);
     if (res.ec != std::errc()) return "nan";
     return std::string(buf.data(), res.ptr);
 }
@@ -94,9 +94,8 @@ bool checkRoles(const Formation::Roles& r, const std::array<int, kFormationPlaye
     for (int i = 0; i < kFormationPlayers; ++i) {
         const int unum = i + 1;
         if (!knownRole(r.name[i])) {
-            setError(error, at(lines[i]) + "player " + std::to_string(unum) +
-                                ": unknown role '" + r.name[i] +
-                                "' (known: G CB SB DH OH SH SF CF)");
+            setError(error, at(lines[i]) + "player " + std::to_string(unum) + ": unknown role '" +
+                                r.name[i] + "' (known: G CB SB DH OH SH SF CF)");
             return false;
         }
         const int m = r.mirror[i];
@@ -107,14 +106,14 @@ bool checkRoles(const Formation::Roles& r, const std::array<int, kFormationPlaye
         }
         if (r.mirror[m - 1] != unum) {
             setError(error, at(lines[i]) + "player " + std::to_string(unum) + " mirrors to " +
-                                std::to_string(m) + " but " + std::to_string(m) +
-                                " mirrors to " + std::to_string(r.mirror[m - 1]));
+                                std::to_string(m) + " but " + std::to_string(m) + " mirrors to " +
+                                std::to_string(r.mirror[m - 1]));
             return false;
         }
         if (r.name[m - 1] != r.name[i]) {
             setError(error, at(lines[i]) + "player " + std::to_string(unum) + " (" + r.name[i] +
-                                ") and mirror partner " + std::to_string(m) + " (" +
-                                r.name[m - 1] + ") have different roles");
+                                ") and mirror partner " + std::to_string(m) + " (" + r.name[m - 1] +
+                                ") have different roles");
             return false;
         }
         if (r.name[i] == "G") ++goalies;
@@ -178,7 +177,8 @@ std::optional<Formation> Formation::read(std::istream& in, std::string* error) {
     Line l;
     auto need = [&](const char* what) {
         if (lr.next(l)) return true;
-        setError(error, at(std::max(1, lr.lastNumber())) + "unexpected end of file, expected " + what);
+        setError(error,
+                 at(std::max(1, lr.lastNumber())) + "unexpected end of file, expected " + what);
         return false;
     };
     auto fail = [&](const std::string& why) {
@@ -193,8 +193,8 @@ std::optional<Formation> Formation::read(std::istream& in, std::string* error) {
         return fail("expected header 'ss2d-formation " + std::to_string(kFormationVersion) +
                     "', got " + quoted(l));
     if (version != kFormationVersion)
-        return fail("unsupported format version " + std::to_string(version) + " (this reader: " +
-                    std::to_string(kFormationVersion) + ")");
+        return fail("unsupported format version " + std::to_string(version) +
+                    " (this reader: " + std::to_string(kFormationVersion) + ")");
 
     if (!need("'name NAME'")) return std::nullopt;
     if (l.tokens.size() != 2 || l.tokens[0] != "name")
@@ -349,8 +349,8 @@ std::optional<Formation> Formation::finish(Formation f, int samples_line, std::s
         for (int u = 0; u < kFormationPlayers; ++u) {
             if (!inField(s.players[u])) {
                 setError(error, sname + ": player " + std::to_string(u + 1) + " " +
-                                    str(s.players[u]) + " is outside the field (" +
-                                    fieldLimits() + ")");
+                                    str(s.players[u]) + " is outside the field (" + fieldLimits() +
+                                    ")");
                 return std::nullopt;
             }
         }
@@ -397,9 +397,8 @@ std::optional<Formation> Formation::finish(Formation f, int samples_line, std::s
                 const Vector2D& q = s.players[f.roles_.mirror[u] - 1];
                 if (std::fabs(p.x - q.x) > kFormationAxisTolerance ||
                     std::fabs(p.y + q.y) > kFormationAxisTolerance) {
-                    setError(error, sname + ": ball on y = 0 but player " +
-                                        std::to_string(u + 1) + " " + str(p) +
-                                        " is not the mirror image of player " +
+                    setError(error, sname + ": ball on y = 0 but player " + std::to_string(u + 1) +
+                                        " " + str(p) + " is not the mirror image of player " +
                                         std::to_string(f.roles_.mirror[u]) + " " + str(q));
                     return std::nullopt;
                 }

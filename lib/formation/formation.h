@@ -57,9 +57,8 @@ class Formation {
 
     // Same checks as read() for a formation made in code. `stored` are the samples to be
     // written; with `symmetric` the mirror images (ball y < 0 only) are added.
-    static std::optional<Formation> create(std::string name, std::string description,
-                                           Roles roles, bool symmetric,
-                                           std::vector<FormationSample> stored,
+    static std::optional<Formation> create(std::string name, std::string description, Roles roles,
+                                           bool symmetric, std::vector<FormationSample> stored,
                                            std::string* error);
 
     // Canonical text; read(write(f)) reproduces f exactly (shortest round-trip numbers).

@@ -16,7 +16,8 @@ std::optional<FormationSet> FormationSet::load(const std::string& dir, std::stri
     if (!fs::is_directory(dir, ec)) return fail(dir + ": not a directory");
     std::vector<fs::path> files;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
-        if (it->path().extension() == ".conf" && it->is_regular_file(ec)) files.push_back(it->path());
+        if (it->path().extension() == ".conf" && it->is_regular_file(ec))
+            files.push_back(it->path());
     }
     if (ec) return fail(dir + ": " + ec.message());
     if (files.empty()) return fail(dir + ": no *.conf formation files");

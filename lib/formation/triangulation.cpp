@@ -218,8 +218,8 @@ std::optional<Triangulation> Triangulation::build(std::vector<Vector2D> points,
         if (points[order[i]].equalsWeakly(points[order[i + 1]], kGeomEps)) {
             const int a = std::min(order[i], order[i + 1]);
             const int b = std::max(order[i], order[i + 1]);
-            setError(error, "points " + std::to_string(a) + " and " + std::to_string(b) +
-                                " coincide");
+            setError(error,
+                     "points " + std::to_string(a) + " and " + std::to_string(b) + " coincide");
             return std::nullopt;
         }
     }

@@ -9,4 +9,4 @@ add_library(ss2d_world STATIC
   coach_world.cpp
 )
 target_include_directories(ss2d_world PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-target_link_libraries(ss2d_world PUBLIC ss2d_geom ss2d_param ss2d_physics ss2d_protocol Eigen3::Eigen)
+target_link_libraries(ss2d_world PUBLIC ss2d_comm ss2d_geom ss2d_param ss2d_physics ss2d_protocol Eigen3::Eigen)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "comm/say_codec.h"
 #include "geom/angle_deg.h"
 #include "physics/kick_model.h"
 #include "physics/stamina_model.h"
@@ -645,10 +646,34 @@ void WorldModel::onHear(const HearMessage& m) {
 }
 
 void WorldModel::onTeammateSaid(int unum, double dir, std::string_view text) {
-    // The message format arrives with the communication work.
-    (void)unum;
     (void)dir;
-    (void)text;
+    if (unum < 1 || unum > 11) return;
+    const auto items = comm::decode(text);
+    if (!items) return;  // not our format, or garbled
+    // Said last cycle, heard now: every fact is one cycle older than the sender's knowledge.
+    const Side theirs = self_.side == Side::Left ? Side::Right : Side::Left;
+    for (const comm::Item& item : *items) {
+        std::visit(Overloaded{
+                       [&](const comm::BallItem& b) { onHeardBall(b.pos, b.vel, b.age + 1); },
+                       [&](const comm::PlayerItem& p) {
+                           if (self_.side == Side::Neutral) return;
+                           onHeardPlayer(p.ours ? self_.side : theirs, p.unum, p.pos, p.age + 1);
+                       },
+                       [&](const comm::PassItem& p) {
+                           heard_pass_ = HeardPass{unum, p.receiver, p.target, game_.time};
+                       },
+                       [&](const comm::StaminaItem& s) {
+                           teammate_stamina_[static_cast<std::size_t>(unum)] =
+                               s.fraction * game_.server_param.stamina_max;
+                       },
+                   },
+                   item);
+    }
+}
+
+double WorldModel::teammateStamina(int unum) const {
+    if (unum < 1 || unum > 11) return -1.0;
+    return teammate_stamina_[static_cast<std::size_t>(unum)];
 }
 
 void WorldModel::onChangePlayerType(const ChangePlayerTypeMessage& m) {

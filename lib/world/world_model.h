@@ -74,6 +74,14 @@ struct PlayerObject {
     double dist_from_ball = 1e3;
 };
 
+// A pass a teammate announced by say (comm::PassItem): who passes to whom, where the ball goes.
+struct HeardPass {
+    int sender = 0;
+    int receiver = 0;
+    Vector2D target{0.0, 0.0};
+    GameTime time;  // when we heard it
+};
+
 // The player's picture of the game, built from the server's sensor messages and from the
 // commands it sent (which say how self and ball will move). It knows the timing quirks: see
 // before or after sense_body, cycles without a see, view widths changing, lost commands (the
@@ -127,8 +135,14 @@ class WorldModel {
     bool selfTackleable() const;
     bool kickableBy(const PlayerObject& p) const;
 
-    // Hook for team communication: decoded messages land here (format comes later).
+    // Hook for team communication: a teammate's say, decoded with lib/comm (anything else is
+    // ignored); its ball and players go to onHeardBall/onHeardPlayer, one cycle older than
+    // the sender's knowledge (we hear in the cycle after the say).
     void onTeammateSaid(int unum, double dir, std::string_view text);
+    // The last pass a teammate announced, if any (check its time for freshness).
+    std::optional<HeardPass> heardPass() const { return heard_pass_; }
+    // The stamina a teammate last told us (stamina_max units); -1 if never heard or no such unum.
+    double teammateStamina(int unum) const;
     // Facts a teammate told us, `age` cycles old; they replace only older knowledge of ours.
     void onHeardBall(const Vector2D& pos, const Vector2D& vel, int age);
     void onHeardPlayer(Side side, int unum, const Vector2D& pos, int age);
@@ -177,6 +191,10 @@ class WorldModel {
     long generation_ = 0;  // bumped by every sensor update
     double offside_line_x_ = 0.0;
     double our_defence_line_x_ = 0.0;
+    // Heard from teammates.
+    std::optional<HeardPass> heard_pass_;
+    std::array<double, 12> teammate_stamina_{-1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
+                                             -1.0, -1.0, -1.0, -1.0, -1.0, -1.0};  // by unum
 };
 
 }  // namespace ss2d

@@ -4,35 +4,20 @@
 #include <array>
 #include <cmath>
 
+#include "action/action.h"
 #include "geom/angle_deg.h"
+#include "chain_action/state_builder.h"
 #include "protocol/command.h"
 
 namespace ss2d {
 
-namespace {
-
-// A 4-4-2 in our own frame (we defend x < 0): the kick-off and the base of the shape.
-constexpr std::array<Vector2D, 11> kHome = {{
-    {-50.0, 0.0},                                                // 1 goalie
-    {-36.0, -6.0}, {-36.0, 6.0}, {-34.0, -20.0}, {-34.0, 20.0},  // 2-5 backs
-    {-20.0, -8.0}, {-20.0, 8.0}, {-18.0, -24.0}, {-18.0, 24.0},  // 6-9 halves
-    {-1.0, -6.0}, {-6.0, 8.0},                                   // 10-11 forwards
-}};
-
-double clampAbs(double v, double limit) { return std::max(-limit, std::min(limit, v)); }
-
-}  // namespace
-
-Vector2D SamplePlayer::homePosition() const {
-    const int unum = std::clamp(game().unum, 1, 11);
-    Vector2D home = kHome[static_cast<std::size_t>(unum - 1)];
-    if (world().ball().known() && unum != 1) {
-        // Slide the shape with the ball: along x by half its offset, along y by a fifth.
-        const Vector2D ball = world().ball().pos;
-        home.x = std::clamp(home.x + 0.5 * (ball.x + 10.0), -45.0, 45.0);
-        home.y = std::clamp(home.y + 0.2 * ball.y, -32.0, 32.0);
-    }
-    return home;
+std::vector<std::unique_ptr<chain::Generator>> SamplePlayer::restartGenerators() {
+    // A restart is one touch: pass, shoot or clear, no dribble or hold.
+    std::vector<std::unique_ptr<chain::Generator>> g;
+    g.push_back(std::make_unique<chain::PassGenerator>());
+    g.push_back(std::make_unique<chain::ShootGenerator>());
+    g.push_back(std::make_unique<chain::ClearGenerator>());
+    return g;
 }
 
 bool SamplePlayer::ourSetPlay() const {
@@ -66,53 +51,39 @@ double SamplePlayer::nearestOpponentToBall() const {
 }
 
 void SamplePlayer::turn(double angle, CommandBuffer& commands) {
-    // The body turns less when moving: ask for more (inertia_moment of the default type).
-    const double inertia = game().player_types.get(0)->inertia_moment;
-    commands.setBody(command::turn(clampAbs(angle * (1.0 + inertia * world().self().speed), 180.0)));
+    // Relative turn; the skill allows for the inertia of our own player type.
+    TurnToAngle{AngleDeg(world().self().body + angle), 0.5}.execute(world(), commands);
 }
 
 void SamplePlayer::scan(CommandBuffer& commands) {
-    // Ball lost: widest view, and turn to sweep the field.
+    // Ball lost: widest view, and turn (body and neck) to sweep the field.
     if (world().self().view_width != ViewWidth::Wide) {
         commands.setView(command::changeView(ViewWidth::Wide));
     }
     turn(60.0, commands);
+    NeckScan().execute(world(), commands);
 }
 
 void SamplePlayer::lookAtBall(CommandBuffer& commands) {
-    const SelfObject& self = world().self();
-    const BallObject& ball = world().ball();
-    if (!ball.known()) return;
-    // Look where the ball will be next cycle, within the neck's reach.
-    const Vector2D next = ball.pos + ball.vel;
-    const double to_ball = ((next - (self.pos + self.vel)).th() - AngleDeg(self.body)).degree();
-    const double target_neck = clampAbs(to_ball, 90.0);
-    commands.setNeck(command::turnNeck(clampAbs(target_neck - self.neck, 180.0)));
-    // Near the ball a narrow view sees it every cycle; far away a wider one sees more.
-    const ViewWidth want = ball.dist_from_self < 20.0 ? ViewWidth::Narrow : ViewWidth::Normal;
-    if (want != self.view_width) commands.setView(command::changeView(want));
+    if (!world().ball().known()) return;
+    // View width by the ball's distance and the play, then a neck that keeps the ball in view
+    // and looks at the stalest nearby players (aimed from this cycle's body command).
+    ChangeView().execute(world(), commands);
+    NeckBallAndPlayers().execute(world(), commands);
 }
 
 void SamplePlayer::goTo(const Vector2D& target, double tolerance, double power,
                         CommandBuffer& commands) {
-    const SelfObject& self = world().self();
-    const Vector2D rel = target - self.pos;
-    if (rel.r() < tolerance) {
-        // Arrived: face the ball only when the neck alone cannot keep it in view.
-        if (world().ball().known()) {
-            const double to_ball =
-                ((world().ball().pos - self.pos).th() - AngleDeg(self.body)).degree();
-            if (std::fabs(to_ball) > 100.0) turn(to_ball, commands);
-        }
-        return;
-    }
-    const double diff = (rel.th() - AngleDeg(self.body)).degree();
-    // Near the target a rough heading is enough: turning costs a whole cycle.
-    const double allowed = std::max(15.0, AngleDeg::atan2_deg(tolerance, rel.r()));
-    if (std::fabs(diff) > allowed) {
-        turn(diff, commands);
-    } else {
-        commands.setBody(command::dash(power));
+    GoToOptions o;
+    o.tolerance = tolerance;
+    o.max_power = power;
+    if (GoToPoint(target, o).execute(world(), commands)) return;
+    // Arrived: face the ball only when the neck alone cannot keep it in view.
+    if (world().ball().known()) {
+        const SelfObject& self = world().self();
+        const double to_ball =
+            ((world().ball().pos - self.pos).th() - AngleDeg(self.body)).degree();
+        if (std::fabs(to_ball) > 100.0) turn(to_ball, commands);
     }
 }
 
@@ -131,25 +102,110 @@ bool SamplePlayer::restartLock() {
     return true;
 }
 
+const KickTable& SamplePlayer::kickTable() {
+    const PlayerType& type = selfPlayerType(world());
+    if (!kick_table_ || kick_table_->typeId() != type.id) {
+        kick_table_ = std::make_unique<KickTable>(game().server_param, type);
+    }
+    return *kick_table_;
+}
+
 bool SamplePlayer::kickTowardGoal(CommandBuffer& commands) {
     if (!world().selfKickable() || world().ball().pos_count > 2) return false;
     if (restartLock()) return false;
-    if (game().mode != PlayMode::PlayOn) set_play_kick_cycle_ = game().time.cycle;
+    const bool set_play = game().mode != PlayMode::PlayOn;
+    if (set_play) set_play_kick_cycle_ = game().time.cycle;
     const Vector2D goal(52.5, 0.0);
     const Vector2D from = world().ball().pos;
-    // Shoot from close, otherwise push the ball forward a little ahead of us.
     const double dist_goal = from.dist(goal);
-    const Vector2D target = dist_goal < 25.0 ? goal : from + (goal - from).setLength(15.0);
-    const double dir = ((target - from).th() - AngleDeg(world().self().body)).degree();
-    commands.setBody(command::kick(dist_goal < 25.0 ? 100.0 : 60.0, dir));
-    return true;
+    // Shoot from close (as fast as the kick table allows); in play, dribble toward the goal;
+    // at a restart (one touch only) push the ball forward 15 m.
+    if (dist_goal < 25.0) {
+        SmartKick shoot;
+        shoot.table = &kickTable();
+        shoot.target = Vector2D(52.5, std::clamp(from.y, -4.0, 4.0));
+        shoot.speed = 3.0;
+        if (shoot.execute(world(), commands)) return true;
+    }
+    if (!set_play) {
+        Dribble d;
+        d.table = &kickTable();
+        d.target = from + (goal - from).setLength(std::min(dist_goal, 10.0));
+        if (d.execute(world(), commands)) return true;
+    }
+    SmartKick pass;
+    pass.table = &kickTable();
+    pass.target = from + (goal - from).setLength(15.0);
+    pass.speed = 1.6;
+    pass.max_kicks = set_play ? 1 : 3;
+    if (pass.execute(world(), commands)) return true;
+    return ClearBall().execute(world(), commands);
+}
+
+bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands) {
+    const bool set_play = game().mode != PlayMode::PlayOn;
+    switch (a.kind) {
+        case chain::Kind::Pass:
+        case chain::Kind::LeadPass:
+        case chain::Kind::ThroughPass:
+        case chain::Kind::Shoot: {
+            SmartKick kick;
+            kick.table = &kickTable();
+            kick.target = a.target;
+            kick.speed = a.kind == chain::Kind::Shoot ? 3.0 : a.first_speed;
+            kick.max_kicks = set_play ? 1 : (a.kind == chain::Kind::Shoot ? 2 : 3);
+            return kick.execute(world(), commands);
+        }
+        case chain::Kind::Dribble: {
+            Dribble d;
+            d.table = &kickTable();
+            d.target = a.target;
+            return d.execute(world(), commands);
+        }
+        case chain::Kind::Hold: {
+            HoldBall hold;
+            hold.table = &kickTable();
+            return hold.execute(world(), commands);
+        }
+        case chain::Kind::Clear:
+            return ClearBall().execute(world(), commands);
+    }
+    return false;
+}
+
+bool SamplePlayer::playTheBall(CommandBuffer& commands) {
+    if (!world().selfKickable() || world().ball().pos_count > 2) return false;
+    if (restartLock()) return false;
+    const bool set_play = game().mode != PlayMode::PlayOn;
+    const chain::Context ctx(game().server_param);
+    const chain::State root = chain::rootState(world());
+    const auto result = (set_play ? restart_search_ : search_).search(root, ctx);
+    if (!result.path.empty()) {
+        const chain::Action& first = result.path.front();
+        debugLog().text(DebugLog::kActionChain,
+                        "chain " + chain::kindName(first.kind) + " to " + std::to_string(first.to) +
+                            " value " + std::to_string(result.value) + " nodes " +
+                            std::to_string(result.nodes) + " ms " +
+                            std::to_string(result.elapsed_ms));
+        debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
+                        first.target.x, first.target.y, "red");
+        if (execute(first, commands)) {
+            if (set_play) set_play_kick_cycle_ = game().time.cycle;
+            return true;
+        }
+    }
+    return kickTowardGoal(commands);
 }
 
 void SamplePlayer::decide(CommandBuffer& commands) {
     const PlayMode mode = game().mode;
+    if (mode != last_mode_) {
+        last_mode_ = mode;
+        mode_since_ = game().time.cycle;
+    }
     if (mode == PlayMode::BeforeKickOff || mode == PlayMode::GoalLeft ||
         mode == PlayMode::GoalRight) {
-        const Vector2D p = kHome[static_cast<std::size_t>(std::clamp(game().unum, 1, 11) - 1)];
+        const Vector2D p = homePosition();
         if (world().self().pos.dist(p) > 0.5) commands.setBody(command::move(p.x, p.y));
         lookAtBall(commands);
         return;
@@ -159,50 +215,90 @@ void SamplePlayer::decide(CommandBuffer& commands) {
         return;
     }
     const SelfObject& self = world().self();
-    debugLog().text(DebugLog::kWorld,
-                    "self " + std::to_string(self.pos.x) + " " + std::to_string(self.pos.y) +
-                        " body " + std::to_string(self.body) + " ball " +
-                        std::to_string(world().ball().pos.x) + " " +
-                        std::to_string(world().ball().pos.y));
+    debugLog().text(DebugLog::kWorld, "self " + std::to_string(self.pos.x) + " " +
+                                          std::to_string(self.pos.y) + " body " +
+                                          std::to_string(self.body) + " ball " +
+                                          std::to_string(world().ball().pos.x) + " " +
+                                          std::to_string(world().ball().pos.y));
     if (!world().ball().known() || world().ball().pos_count > 5) {
         scan(commands);
         return;
     }
-    lookAtBall(commands);
     if (goalie()) {
         decideGoalie(commands);
     } else {
         decideFieldPlayer(commands);
     }
+    // After the body command: the neck aims from where the body will be and face.
+    lookAtBall(commands);
+}
+
+bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
+    if (!ourSetPlay() || !world().ball().known()) return false;
+    const PlayMode m = game().mode;
+    // Goal kicks and the free kick after a catch are the goalie's; the rest go to the field
+    // player nearest the ball.
+    const bool goalie_restart = m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight ||
+                                ((m == PlayMode::FreeKickLeft || m == PlayMode::FreeKickRight) &&
+                                 world().ball().pos.x < -ServerParam::PENALTY_AREA_X &&
+                                 std::fabs(world().ball().pos.y) <
+                                     ServerParam::PENALTY_AREA_HALF_WIDTH);
+    bool taker = goalie_restart ? goalie() : !goalie();
+    if (taker && !goalie_restart) {
+        const double mine = world().ball().dist_from_self;
+        for (const PlayerObject* p : world().teammates()) {
+            if (p->goalie || p->unum == 1 || p->pos_count > 5) continue;
+            if (p->dist_from_ball < mine - 0.3 ||
+                (std::fabs(p->dist_from_ball - mine) <= 0.3 && p->unum < game().unum)) {
+                taker = false;
+            }
+        }
+    }
+    if (!taker) return false;
+    if (!world().selfKickable()) {
+        GoToOptions o;
+        o.tolerance = 0.5;
+        GoToPoint(world().ball().pos, o).execute(world(), commands);
+        return true;
+    }
+    const bool kick_off = m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight;
+    if (!kick_off && game().time.cycle - mode_since_ < 15) {
+        // Give the others time to take their places; face the opponent goal meanwhile.
+        TurnToPoint{Vector2D(52.5, 0.0), 10.0}.execute(world(), commands);
+        return true;
+    }
+    return playTheBall(commands) || kickTowardGoal(commands) || ClearBall().execute(world(), commands);
 }
 
 void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     const BallObject& ball = world().ball();
-    const Vector2D own_goal(-52.5, 0.0);
     const bool in_our_area = std::fabs(ball.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH &&
                              ball.pos.x < -ServerParam::PENALTY_AREA_X;
-    if (game().mode == PlayMode::PlayOn && in_our_area && ball.pos_count <= 1 &&
-        world().selfCatchable()) {
-        const double dir =
-            ((ball.pos - world().self().pos).th() - AngleDeg(world().self().body)).degree();
-        commands.setBody(command::catchBall(dir));
-        return;
-    }
-    if (ourSetPlay() && kickTowardGoal(commands)) return;
+    if (ball.pos_count <= 1 && GoalieCatch().execute(world(), commands)) return;
+    if (takeSetPlay(commands)) return;
     if (game().mode == PlayMode::PlayOn && in_our_area && ball.dist_from_self < 8.0) {
-        if (kickTowardGoal(commands)) return;
+        if (playTheBall(commands)) return;
+        InterceptOptions o;
+        o.catch_area = true;
+        if (Intercept(o).execute(world(), commands)) return;
         goTo(ball.pos, 0.5, 100.0, commands);
         return;
     }
     // Stand on the line from the goal centre to the ball, a few metres out.
-    const Vector2D to_ball = ball.pos - own_goal;
-    const Vector2D guard = own_goal + to_ball * std::min(1.0, 4.0 / std::max(1.0, to_ball.r()));
-    goTo(guard, 1.0, 80.0, commands);
+    GoalieMove move;
+    move.tolerance = 1.0;
+    move.max_power = 80.0;
+    move.execute(world(), commands);
 }
 
 void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
-    if (kickTowardGoal(commands)) return;
     const BallObject& ball = world().ball();
+    if (takeSetPlay(commands)) return;
+    if (ourSetPlay()) {
+        goTo(homePosition(), 1.0, 70.0, commands);
+        return;
+    }
+    if (playTheBall(commands)) return;
     if (theirSetPlay()) {
         // Keep the required distance at their set play.
         Vector2D home = homePosition();
@@ -214,6 +310,7 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
     const int mine = world().selfInterceptCycle();
     const InterceptResult* mate = world().fastestTeammate();
     if ((!mate || mine <= mate->cycle) && mine < InterceptTable::kHorizon && !restartLock()) {
+        if (Intercept().execute(world(), commands)) return;
         const auto* me = world().intercept().fastest([](int id) { return id == -1; });
         goTo(me ? me->point : ball.pos, 0.5, 100.0, commands);
         return;

@@ -1,28 +1,42 @@
 #pragma once
 
+#include <memory>
+
+#include "action/kick_table.h"
 #include "agent/player_agent.h"
+#include "chain_action/chain_search.h"
+#include "strategy.h"
 
 namespace ss2d {
 
-// The team's player. For now a deliberately simple behaviour on the world model: take the
-// kick-off position, chase the ball when nobody of ours is nearer, kick it toward the opponent
-// goal, keep a shape otherwise; the goalie guards the goal and catches. The neck follows the
-// ball and the view width follows its distance.
+// The team's player. For now a deliberately simple behaviour on the world model and the skills
+// (lib/action): take the kick-off position, intercept the ball when nobody of ours gets there
+// sooner, dribble toward the opponent goal and shoot from close, keep a shape otherwise; the
+// goalie guards the goal and catches. The neck keeps the ball (and stale players) in view and
+// the view width follows the ball's distance and the play.
 class SamplePlayer final : public PlayerAgent {
-public:
-    explicit SamplePlayer(PlayerConfig config) : PlayerAgent(std::move(config)) {}
+  public:
+    SamplePlayer(PlayerConfig config, Strategy strategy)
+        : PlayerAgent(std::move(config)), strategy_(std::move(strategy)) {}
 
-protected:
+  protected:
     void decide(CommandBuffer& commands) override;
 
-private:
+  private:
     bool goalie() const { return config().goalie; }
-    // Home position for this uniform number in our frame (we defend x < 0), slid with the ball.
-    Vector2D homePosition() const;
+    // Where the formation of the situation puts us, for the ball's position.
+    Vector2D homePosition() const { return strategy_.homePosition(world(), game().unum); }
+    // The ball holder's plan: the chain-action search, its first action executed by the skills.
+    bool playTheBall(CommandBuffer& commands);
+    // Our restart: the taker walks to the ball, waits for the others, then plays it.
+    bool takeSetPlay(CommandBuffer& commands);
+    bool execute(const chain::Action& action, CommandBuffer& commands);
 
     void decideGoalie(CommandBuffer& commands);
     void decideFieldPlayer(CommandBuffer& commands);
     bool kickTowardGoal(CommandBuffer& commands);
+    // Built for our player type on first use (and again if the type changes).
+    const KickTable& kickTable();
     void goTo(const Vector2D& target, double tolerance, double power, CommandBuffer& commands);
     void turn(double angle, CommandBuffer& commands);
     void scan(CommandBuffer& commands);
@@ -33,7 +47,14 @@ private:
     int teammatesNearerToBall() const;
     double nearestOpponentToBall() const;
 
+    Strategy strategy_;
+    chain::ChainSearch search_;
+    chain::ChainSearch restart_search_{restartGenerators(), chain::FieldEvaluator(), {2, 300, 10.0}};
+    static std::vector<std::unique_ptr<chain::Generator>> restartGenerators();
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
+    int mode_since_ = 0;            // cycle the current play mode began
+    PlayMode last_mode_ = PlayMode::BeforeKickOff;
+    std::unique_ptr<KickTable> kick_table_;
 };
 
 }  // namespace ss2d

@@ -1,11 +1,12 @@
 // The kick table against the kick model: grid, hand-worked kicks, fewest kicks, sequences
 // that really reach the requested velocity when played through the physics, opponents.
+#include "action/kick_table.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "action/kick_table.h"
 #include "physics/kick_model.h"
 #include "physics/player_model.h"
 
@@ -97,18 +98,24 @@ TEST(KickTable, OneKickWhenTheModelAllowsItWithTheHandWorkedPower) {
 
 TEST(KickTable, FullSpeedNeedsMoreThanOneKickAndThePlayedSequenceGetsIt) {
     const KickTable table(kSp, kType);
-    // One kick gives at most 100 * 0.0249 = 2.49 < 3.0 from rest.
-    const KickRequest q = request({0.6, 0.0}, {0.0, 0.0}, 0.0, 3.0);
-    EXPECT_FALSE(table.oneKickReaches(q.self_pos, q.body, q.ball_pos, q.ball_vel, {3.0, 0.0}));
-    const auto seq = table.search(q);
-    ASSERT_TRUE(seq);
-    EXPECT_TRUE(seq->reached);
-    EXPECT_EQ(seq->kicks, 2);
-    const Played p = play(table, q);
-    ASSERT_FALSE(p.stalled);
-    EXPECT_EQ(p.kicks, seq->kicks);
-    EXPECT_NEAR(p.final_vel.x, 3.0, 1e-6);
-    EXPECT_NEAR(p.final_vel.y, 0.0, 1e-6);
+    // Ball at rest in front: one kick gives at most 100 * 0.0249 = 2.49 < 3.0. Two kicks would
+    // need the first to carry it >= (3 - 2.604) / 0.94 = 0.42 m further forward, beyond the
+    // keep-away ring (0.935 m): three kicks. From behind the body two kicks do it.
+    const KickRequest front = request({0.6, 0.0}, {0.0, 0.0}, 0.0, 3.0);
+    EXPECT_FALSE(table.oneKickReaches(front.self_pos, front.body, front.ball_pos, front.ball_vel,
+                                      {3.0, 0.0}));
+    const KickRequest back = request({-0.6, 0.0}, {0.0, 0.0}, 0.0, 3.0);
+    for (const auto& [q, kicks] : {std::make_pair(front, 3), std::make_pair(back, 2)}) {
+        const auto seq = table.search(q);
+        ASSERT_TRUE(seq);
+        EXPECT_TRUE(seq->reached);
+        EXPECT_EQ(seq->kicks, kicks);
+        const Played p = play(table, q);
+        ASSERT_FALSE(p.stalled);
+        EXPECT_EQ(p.kicks, seq->kicks);
+        EXPECT_NEAR(p.final_vel.x, 3.0, 1e-6);
+        EXPECT_NEAR(p.final_vel.y, 0.0, 1e-6);
+    }
 }
 
 TEST(KickTable, KickingBackwardAtSpeedGoesAroundTheBody) {
@@ -152,23 +159,27 @@ TEST(KickTable, FewestKicksOnRandomSituations) {
         ASSERT_TRUE(seq) << i;
         ++n;
         const Vector2D target = Vector2D::polar2vector(q.speed, q.dir);
-        const bool one_ok = table.oneKickReaches(q.self_pos, q.body, q.ball_pos, q.ball_vel, target);
+        const bool one_ok =
+            table.oneKickReaches(q.self_pos, q.body, q.ball_pos, q.ball_vel, target);
         EXPECT_EQ(seq->kicks == 1 && seq->reached, one_ok) << i;
         if (!seq->reached) {
             ++unreached;
             continue;
         }
         (seq->kicks == 1 ? one : seq->kicks == 2 ? two : three)++;
-        const auto ref = dense.search(q);
+        KickRequest q2 = q;
+        q2.max_kicks = 2;
+        const auto ref = dense.search(q2);
         ASSERT_TRUE(ref);
         if (ref->reached && ref->kicks < seq->kicks) ++dense_fewer;
         const Played p = play(table, q);
         ++played;
         if (!p.stalled && p.kicks == seq->kicks && (p.final_vel - target).r() < 1e-6) ++played_ok;
     }
-    std::printf("kick table: %d cases, 1 kick %d, 2 kicks %d, 3 kicks %d, not reachable %d, "
-                "dense grid fewer kicks %d, played sequences exact %d/%d\n",
-                n, one, two, three, unreached, dense_fewer, played_ok, played);
+    std::printf(
+        "kick table: %d cases, 1 kick %d, 2 kicks %d, 3 kicks %d, not reachable %d, "
+        "dense grid fewer kicks %d, played sequences exact %d/%d\n",
+        n, one, two, three, unreached, dense_fewer, played_ok, played);
     EXPECT_EQ(played_ok, played) << "the physics must confirm every planned sequence";
     // The coarse grid may need a kick more than a dense one now and then, rarely.
     EXPECT_LE(dense_fewer, played / 20);

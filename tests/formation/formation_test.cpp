@@ -3,6 +3,7 @@
 #include <functional>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "formation_test_util.h"
 
@@ -22,7 +23,8 @@ FormationSample sampleAt(const Vector2D& ball, const std::function<Vector2D(int)
 Formation make(std::vector<FormationSample> samples, bool symmetric = false) {
     std::string err;
     auto f = Formation::create("t", "", roles433(), symmetric, std::move(samples), &err);
-    EXPECT_TRUE(f) << err;
+    // gtest reports the exception as a failure of the calling test.
+    if (!f) throw std::runtime_error("Formation::create failed: " + err);
     return std::move(*f);
 }
 
@@ -68,7 +70,7 @@ TEST(FormationInterpolation, AffineSamplesGiveTheAffineMap) {
     // If every sample puts player u at A * ball + c_u, the piecewise-linear blend is that
     // same affine map everywhere inside the hull, whatever the triangulation.
     auto affine = [](int u, const Vector2D& b) {
-        return Vector2D(0.6 * b.x - 0.1 * b.y - 40 + 7 * u, 0.2 * b.x + 0.5 * b.y + u - 6);
+        return Vector2D(0.3 * b.x - 0.1 * b.y - 30 + 5 * u, 0.2 * b.x + 0.5 * b.y + u - 6);
     };
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> ux(-50, 50);
@@ -150,7 +152,8 @@ TEST(FormationCreate, ValidatesLikeTheReader) {
     EXPECT_FALSE(Formation::create("t", "", roles433(), false, {}, &err));
     EXPECT_EQ(err, "no samples");
     EXPECT_FALSE(Formation::create("t", "", roles433(), false,
-                                   {sampleAt({0, 0}, [](int u) { return Vector2D(u, 60); })}, &err));
+                                   {sampleAt({0, 0}, [](int u) { return Vector2D(u, 60); })},
+                                   &err));
     EXPECT_EQ(err, "sample 1: player 1 (1, 60) is outside the field (|x| <= 54.5, |y| <= 36)");
 }
 
@@ -195,7 +198,7 @@ TEST(FormationWriter, CanonicalLayout) {
     std::string err;
     const auto f = Formation::create(
         "tiny", "", roles433(), false,
-        {sampleAt({0, 0}, [](int u) { return Vector2D(-50 + 10 * u, u == 1 ? 0 : 0.25); })}, &err);
+        {sampleAt({0, 0}, [](int u) { return Vector2D(-50 + 9 * u, u == 1 ? 0 : 0.25); })}, &err);
     ASSERT_TRUE(f) << err;
     std::ostringstream out;
     f->write(out);
@@ -203,8 +206,8 @@ TEST(FormationWriter, CanonicalLayout) {
     EXPECT_NE(s.find("\nss2d-formation 1\nname tiny\nsymmetric no\nrole  1 G   1\nrole  2 CB  3\n"),
               std::string::npos)
         << s;
-    EXPECT_NE(s.find("\nsamples 1\n\nsample 1\nball        0        0\n   1      -40        0\n"
-                     "   2      -30     0.25\n"),
+    EXPECT_NE(s.find("\nsamples 1\n\nsample 1\nball        0        0\n   1      -41        0\n"
+                     "   2      -32     0.25\n"),
               std::string::npos)
         << s;
 }

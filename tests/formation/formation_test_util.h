@@ -37,7 +37,8 @@ struct Text {
 // Sample i: ball balls[i]; player u at (ball.x / 2 - 40 + 6 u, ball.y / 2 + (u % 3) * 5 - 5).
 inline Text makeText(const std::vector<Vector2D>& balls, bool symmetric = false) {
     Text t;
-    t.lines = {"ss2d-formation 1", "name test", "symmetric " + std::string(symmetric ? "yes" : "no")};
+    t.lines = {"ss2d-formation 1", "name test",
+               "symmetric " + std::string(symmetric ? "yes" : "no")};
     const auto r = roles433();
     for (int u = 1; u <= kFormationPlayers; ++u)
         t.lines.push_back("role " + std::to_string(u) + " " + r.name[u - 1] + " " +

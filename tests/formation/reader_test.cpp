@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
 
+#include "formation/formation_set.h"
 #include "formation_test_util.h"
 
 namespace ss2d {
@@ -130,7 +133,8 @@ TEST(FormationReader, CountErrors) {
 TEST(FormationReader, NumberErrors) {
     const Text base = makeText(kBalls);
     const int ball2 = base.lineOf("sample 2") + 1;
-    for (const std::string bad : {"abc", "nan", "inf", "1e999", "1.5.2", "0x10", "--1", "++1", "1,5"}) {
+    for (const std::string bad :
+         {"abc", "nan", "inf", "1e999", "1.5.2", "0x10", "--1", "++1", "1,5"}) {
         Text t = base;
         t.lines[ball2 - 1] = "ball " + bad + " 0";
         expectError(t, ball2, "is not a pair of finite numbers");
@@ -188,11 +192,13 @@ TEST(FormationReader, DegenerateTriangulation) {
 
 TEST(FormationReader, SymmetricRules) {
     // Ball y > 0 may not be stored in a symmetric file.
-    Text t = makeText({{0, 0}, {20, -10}, {-20, 10}}, true);
+    Text t = makeText({{20, -10}, {-20, -10}, {-20, 10}}, true);
     expectError(t, t.lineOf("sample 3"), "sample 3: ball y 10 > 0 in a symmetric formation");
     // The base text's sample on y = 0 is not mirror-symmetric.
     t = makeText({{0, 0}, {20, -10}, {-20, -10}}, true);
-    expectError(t, t.lineOf("sample 1"), "ball on y = 0 but player 2 (-28, 5) is not the mirror image of player 3 (-22, -5)");
+    expectError(
+        t, t.lineOf("sample 1"),
+        "ball on y = 0 but player 2 (-28, 5) is not the mirror image of player 3 (-22, -5)");
     // Mirror images can make a degenerate set non-degenerate: two stored samples, four in all.
     t = makeText({{0, -10}, {20, -10}}, true);
     std::string err;
@@ -220,9 +226,15 @@ TEST(FormationReader, NeverCrashesOnMutatedText) {
         for (int e = 0; e < edits; ++e) {
             const std::size_t pos = rng() % s.size();
             switch (rng() % 3) {
-                case 0: s[pos] = alphabet[rng() % alphabet.size()]; break;
-                case 1: s.erase(pos, 1 + rng() % 8); break;
-                default: s.insert(pos, 1, alphabet[rng() % alphabet.size()]); break;
+                case 0:
+                    s[pos] = alphabet[rng() % alphabet.size()];
+                    break;
+                case 1:
+                    s.erase(pos, 1 + rng() % 8);
+                    break;
+                default:
+                    s.insert(pos, 1, alphabet[rng() % alphabet.size()]);
+                    break;
             }
         }
         std::string err;
@@ -237,6 +249,43 @@ TEST(FormationReader, NeverCrashesOnMutatedText) {
             EXPECT_LE(std::fabs(p.x), kFormationHalfLength + kFormationFieldMargin);
         }
     }
+}
+
+}  // namespace
+}  // namespace ss2d
+
+namespace ss2d {
+namespace {
+
+TEST(FormationSetLoad, ReportsFileAndNameMismatch) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(testing::TempDir()) / "ss2d_formation_set_test";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::string err;
+    EXPECT_FALSE(FormationSet::load(dir.string(), &err));
+    EXPECT_EQ(err, dir.string() + ": no *.conf formation files");
+    EXPECT_FALSE(FormationSet::load((dir / "missing").string(), &err));
+    EXPECT_EQ(err, (dir / "missing").string() + ": not a directory");
+
+    // "name test" in other.conf.
+    std::ofstream(dir / "other.conf") << formation_test::makeText({{0, 0}}).str();
+    EXPECT_FALSE(FormationSet::load(dir.string(), &err));
+    EXPECT_EQ(err,
+              (dir / "other.conf").string() + ": name 'test' differs from the file name 'other'");
+    fs::rename(dir / "other.conf", dir / "test.conf");
+    std::ofstream(dir / "notes.txt") << "not a formation";
+    const auto set = FormationSet::load(dir.string(), &err);
+    ASSERT_TRUE(set) << err;
+    EXPECT_EQ(set->names(), std::vector<std::string>{"test"});
+    EXPECT_NE(set->find("test"), nullptr);
+    EXPECT_EQ(set->find("other"), nullptr);
+
+    // A broken file is reported with its path and line.
+    std::ofstream(dir / "broken.conf") << "ss2d-formation 1\nname broken\nsymmetric perhaps\n";
+    EXPECT_FALSE(FormationSet::load(dir.string(), &err));
+    EXPECT_EQ(err.rfind((dir / "broken.conf").string() + ": line 3: ", 0), 0u) << err;
+    fs::remove_all(dir);
 }
 
 }  // namespace

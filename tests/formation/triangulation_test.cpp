@@ -1,10 +1,11 @@
+#include "formation/triangulation.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 #include <set>
 
-#include "formation/triangulation.h"
 #include "geom/triangle2d.h"
 
 namespace ss2d {
@@ -201,7 +202,9 @@ TEST(Triangulation, GridLookupAgreesWithBruteForce) {
         if (brute) {
             ASSERT_GE(found, 0) << p;
         }
-        if (found >= 0) EXPECT_TRUE(triangleOf(*t, found).contains(p)) << p;
+        if (found >= 0) {
+            EXPECT_TRUE(triangleOf(*t, found).contains(p)) << p;
+        }
     }
 }
 

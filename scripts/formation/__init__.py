@@ -1,0 +1,1 @@
+"""Formation authoring tools: file format, interpolation, generator rules (formations-dt/)."""

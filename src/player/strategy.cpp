@@ -1,0 +1,98 @@
+#include "strategy.h"
+
+namespace ss2d {
+
+namespace fs = formation_situation;
+
+bool Strategy::load(const std::string& dir, std::string* error) {
+    auto set = FormationSet::load(dir, error);
+    if (!set) return false;
+    for (const char* need : {fs::kBeforeKickOff, fs::kNormalOffense, fs::kNormalDefense,
+                             fs::kKickInOur, fs::kKickInOpp, fs::kCornerOur, fs::kCornerOpp,
+                             fs::kFreeKickOur, fs::kFreeKickOpp, fs::kIndirectFreeKickOur,
+                             fs::kIndirectFreeKickOpp, fs::kGoalKickOur, fs::kGoalKickOpp,
+                             fs::kGoalieCatchOur}) {
+        if (!set->find(need)) {
+            if (error) *error = dir + ": no formation '" + need + "' (" + need + ".conf)";
+            return false;
+        }
+    }
+    set_ = std::move(*set);
+    return true;
+}
+
+bool Strategy::ourBall(const WorldModel& wm) {
+    const InterceptResult* mate = wm.fastestTeammate();
+    const InterceptResult* opp = wm.fastestOpponent();
+    int ours = wm.selfInterceptCycle();
+    if (mate) ours = std::min(ours, mate->cycle);
+    const int theirs = opp ? opp->cycle : 1000;
+    return ours + 1 < theirs || wm.selfKickable();
+}
+
+std::string Strategy::situationName(const WorldModel& wm) const {
+    const PlayMode m = wm.game().mode;
+    const Side side = playModeSide(m);
+    const bool ours = side == wm.self().side;
+    switch (m) {
+        case PlayMode::BeforeKickOff:
+        case PlayMode::GoalLeft:
+        case PlayMode::GoalRight:
+        case PlayMode::KickOffLeft:
+        case PlayMode::KickOffRight:
+            return fs::kBeforeKickOff;
+        case PlayMode::KickInLeft:
+        case PlayMode::KickInRight:
+            return ours ? fs::kKickInOur : fs::kKickInOpp;
+        case PlayMode::CornerKickLeft:
+        case PlayMode::CornerKickRight:
+            return ours ? fs::kCornerOur : fs::kCornerOpp;
+        case PlayMode::GoalKickLeft:
+        case PlayMode::GoalKickRight:
+            return ours ? fs::kGoalKickOur : fs::kGoalKickOpp;
+        case PlayMode::GoalieCatchBallLeft:
+        case PlayMode::GoalieCatchBallRight:
+            return ours ? fs::kGoalieCatchOur : fs::kFreeKickOpp;
+        case PlayMode::IndirectFreeKickLeft:
+        case PlayMode::IndirectFreeKickRight:
+        case PlayMode::BackPassLeft:
+        case PlayMode::BackPassRight:
+        case PlayMode::FreeKickFaultLeft:
+        case PlayMode::FreeKickFaultRight:
+        case PlayMode::CatchFaultLeft:
+        case PlayMode::CatchFaultRight:
+            // These modes name the offender; the other team restarts.
+            if (m == PlayMode::IndirectFreeKickLeft || m == PlayMode::IndirectFreeKickRight) {
+                return ours ? fs::kIndirectFreeKickOur : fs::kIndirectFreeKickOpp;
+            }
+            return ours ? fs::kIndirectFreeKickOpp : fs::kIndirectFreeKickOur;
+        case PlayMode::PlayOn:
+            return ourBall(wm) ? fs::kNormalOffense : fs::kNormalDefense;
+        default:
+            if (side == Side::Neutral) return ourBall(wm) ? fs::kNormalOffense : fs::kNormalDefense;
+            // Free kicks, fouls and offsides: a free kick for one side.
+            {
+                const bool offender_named = m == PlayMode::OffsideLeft || m == PlayMode::OffsideRight ||
+                                            m == PlayMode::FoulChargeLeft ||
+                                            m == PlayMode::FoulChargeRight ||
+                                            m == PlayMode::FoulPushLeft || m == PlayMode::FoulPushRight;
+                const bool ours_kick = offender_named ? !ours : ours;
+                return ours_kick ? fs::kFreeKickOur : fs::kFreeKickOpp;
+            }
+    }
+}
+
+Vector2D Strategy::homePosition(const WorldModel& wm, int unum) const {
+    const std::string name = situationName(wm);
+    const Formation* f = set_.find(name);
+    if (!f) f = set_.find(fs::kNormalDefense);
+    const Vector2D ball = name == fs::kBeforeKickOff || !wm.ball().known() ? Vector2D(0.0, 0.0)
+                                                                            : wm.ball().pos;
+    return f->position(unum, ball);
+}
+
+const std::string& Strategy::role(int unum) const {
+    return set_.find(fs::kNormalOffense)->role(unum);
+}
+
+}  // namespace ss2d

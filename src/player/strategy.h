@@ -1,0 +1,36 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "formation/formation_set.h"
+#include "world/world_model.h"
+
+namespace ss2d {
+
+// The team's shape: which formation applies in the current situation, and so where each
+// uniform number belongs for the ball's position, with his role. One formation file per
+// situation in the formation directory (see formations-dt/README.md); change the files, or
+// the mapping in situationName(), to change how the team stands.
+class Strategy {
+public:
+    // Loads every formation the team needs; fails (with the file and line in *error) on a
+    // broken file or a missing situation.
+    bool load(const std::string& dir, std::string* error);
+
+    // The situation's formation name for the world as it is (play mode, and who has the ball).
+    std::string situationName(const WorldModel& wm) const;
+    // Where `unum` should stand now; the ball position is the world's, or the kick-off spot.
+    Vector2D homePosition(const WorldModel& wm, int unum) const;
+    // The role of `unum` in the normal formation ("G", "CB", "SB", "DH", "OH", "SH", "SF", "CF").
+    const std::string& role(int unum) const;
+
+    // Whose ball: ours if one of us gets there first (the intercept table), with a cycle of
+    // doubt going to them.
+    static bool ourBall(const WorldModel& wm);
+
+private:
+    FormationSet set_;
+};
+
+}  // namespace ss2d

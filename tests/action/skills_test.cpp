@@ -1,0 +1,307 @@
+// Skills in closed loop on the noise-free physics (commands applied by the action effector)
+// and single decisions against hand-worked expectations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "action/action.h"
+#include "protocol/player_command.h"
+#include "test_world.h"
+
+namespace ss2d {
+namespace {
+
+using test::Scene;
+using test::ScenePlayer;
+
+const KickTable& table() {
+    static const KickTable t(ServerParam{}, PlayerType::makeDefault(ServerParam{}));
+    return t;
+}
+
+double kickable() {
+    return PlayerType::makeDefault(ServerParam{}).kickableArea(ServerParam{});
+}
+
+// ---------------------------------------------------------------- effector
+
+TEST(ActionEffector, DashTurnKickAndNeckHandWorked) {
+    Scene s;
+    s.ball = {0.0, 5.0};
+    const WorldModel wm = test::makeWorld(s);
+    CommandBuffer dash;
+    dash.setBody("(dash 100)");
+    dash.setNeck("(turn_neck 30)");
+    const EffectPrediction d = predictEffect(wm, dash);
+    EXPECT_NEAR(d.self.pos.x, 0.6, 1e-9);  // 100 * 0.006
+    EXPECT_NEAR(d.self.vel.x, 0.24, 1e-9);
+    EXPECT_NEAR(d.self.neck, 30.0, 1e-9);
+    EXPECT_NEAR(d.self.stamina, 8000.0 - 100.0 + 45.0 > 8000.0 ? 8000.0 : 7945.0, 1e-9);
+    s.ball = {0.6, 0.0};
+    const WorldModel wk = test::makeWorld(s);
+    CommandBuffer kick;
+    kick.setBody("(kick 50 0)");
+    const EffectPrediction k = predictEffect(wk, kick);
+    ASSERT_TRUE(k.kicked);
+    // rate 0.0249268 * 50 = 1.24634 m/s.
+    const double rate = 0.027 * (1.0 - 0.25 * 0.215 / 0.7);
+    EXPECT_NEAR(k.ball.pos.x, 0.6 + 50.0 * rate, 1e-9);
+    EXPECT_NEAR(k.ball.vel.x, 50.0 * rate * 0.94, 1e-9);
+    CommandBuffer turn;
+    turn.setBody("(turn 60)");
+    EXPECT_NEAR(predictEffect(wm, turn).self.body.degree(), 60.0, 1e-9);
+}
+
+TEST(ActionEffector, AKickOutOfReachDoesNothing) {
+    Scene s;
+    s.ball = {3.0, 0.0};
+    s.ball_vel = {0.5, 0.0};
+    const WorldModel wm = test::makeWorld(s);
+    CommandBuffer kick;
+    kick.setBody("(kick 100 0)");
+    const EffectPrediction k = predictEffect(wm, kick);
+    EXPECT_FALSE(k.kicked);
+    EXPECT_NEAR(k.ball.pos.x, 3.5, 1e-9);
+    EXPECT_NEAR(k.ball.vel.x, 0.47, 1e-9);
+}
+
+// ---------------------------------------------------------------- intercept
+
+TEST(Intercept, ReachesTheBallInThePredictedCycles) {
+    struct Case {
+        Vector2D self, ball, vel;
+        double body;
+    } cases[] = {
+        {{0, 0}, {10, 5}, {-1.0, 0.3}, 0.0},   {{0, 0}, {5, -8}, {0.5, 1.2}, 90.0},
+        {{0, 0}, {-6, 2}, {0.0, 0.0}, 0.0},    {{0, 0}, {15, 0}, {1.5, 0.0}, 0.0},
+        {{0, 0}, {2, 2}, {-0.8, -0.8}, 180.0}, {{0, 0}, {20, -10}, {-2.0, 0.5}, -45.0},
+    };
+    for (const Case& c : cases) {
+        Scene s;
+        s.self_pos = c.self;
+        s.body = c.body;
+        s.ball = c.ball;
+        s.ball_vel = c.vel;
+        const InterceptPlan p = Intercept().plan(test::makeWorld(s));
+        ASSERT_GT(p.cycle, 0);
+        int got = -1;
+        for (int t = 0; t <= 60; ++t) {
+            if (s.self_pos.dist(s.ball) <= kickable()) {
+                got = t;
+                break;
+            }
+            CommandBuffer cb;
+            ASSERT_TRUE(Intercept().execute(test::makeWorld(s), cb)) << t;
+            s = test::step(s, cb);
+        }
+        // The plan keeps a 0.15 m noise margin: the ball may come within reach a cycle early.
+        EXPECT_LE(got, p.cycle) << c.ball;
+        EXPECT_GE(got, p.cycle - 1) << c.ball;
+    }
+}
+
+TEST(Intercept, NotApplicableWhenKickable) {
+    Scene s;
+    s.ball = {0.5, 0.0};
+    CommandBuffer cb;
+    EXPECT_FALSE(Intercept().execute(test::makeWorld(s), cb));
+    EXPECT_TRUE(cb.body().empty());
+}
+
+// ---------------------------------------------------------------- dribble
+
+struct DribbleRun {
+    int cycles = -1;
+    double max_ball_dist = 0.0;
+    double min_opp_dist = 1e3;
+    int kicks = 0;
+};
+
+DribbleRun dribble(Scene s, const Vector2D& target, int limit) {
+    DribbleRun r;
+    Dribble d;
+    d.table = &table();
+    d.target = target;
+    for (int t = 0; t < limit; ++t) {
+        if (s.self_pos.dist(target) < 1.5 && s.self_pos.dist(s.ball) <= kickable()) {
+            r.cycles = t;
+            return r;
+        }
+        CommandBuffer cb;
+        if (!d.execute(test::makeWorld(s), cb)) return r;
+        if (cb.body().rfind("(kick", 0) == 0) ++r.kicks;
+        s = test::step(s, cb);
+        r.max_ball_dist = std::max(r.max_ball_dist, s.self_pos.dist(s.ball));
+        for (const ScenePlayer& o : s.opponents)
+            r.min_opp_dist = std::min(r.min_opp_dist, o.pos.dist(s.ball));
+    }
+    return r;
+}
+
+TEST(Dribble, CarriesTheBallToTheTargetAtSpeed) {
+    Scene s;
+    s.ball = {0.5, 0.0};
+    const DribbleRun r = dribble(s, {30.0, 0.0}, 120);
+    std::printf("dribble 30 m: %d cycles, %d kicks, ball at most %.2f m away\n", r.cycles, r.kicks,
+                r.max_ball_dist);
+    ASSERT_GT(r.cycles, 0);
+    // Running flat out takes about 30 cycles for 30 m; dribbling costs the kick cycles.
+    EXPECT_LT(r.cycles, 45);
+    EXPECT_LT(r.max_ball_dist, 4.0);
+}
+
+TEST(Dribble, TurnsTowardATargetBehindAndKeepsTheBall) {
+    Scene s;
+    s.ball = {0.5, 0.2};
+    const DribbleRun r = dribble(s, {-20.0, 5.0}, 120);
+    ASSERT_GT(r.cycles, 0);
+    EXPECT_LT(r.max_ball_dist, 4.0);
+}
+
+TEST(Dribble, KeepsTheBallAwayFromAPassiveOpponentNearThePath) {
+    Scene s;
+    s.ball = {0.5, 0.0};
+    s.opponents.push_back({{15.0, 1.5}, {0.0, 0.0}, 180.0});
+    const DribbleRun r = dribble(s, {30.0, 0.0}, 150);
+    std::printf("dribble past an opponent: %d cycles, ball never nearer than %.2f m to him\n",
+                r.cycles, r.min_opp_dist);
+    ASSERT_GT(r.cycles, 0);
+    EXPECT_GT(r.min_opp_dist, kickable());
+}
+
+// ---------------------------------------------------------------- kick skills
+
+TEST(SmartKick, ShootsAtTheRequestedSpeedThroughTheTable) {
+    Scene s;
+    s.ball = {0.6, 0.0};
+    SmartKick k;
+    k.table = &table();
+    k.target = {52.5, 0.0};
+    k.speed = 3.0;
+    int kicks = 0;
+    for (int t = 0; t < 4; ++t) {
+        CommandBuffer cb;
+        const WorldModel wm = test::makeWorld(s);
+        if (!ActionContext(wm).kickable()) break;
+        ASSERT_TRUE(k.execute(wm, cb));
+        ++kicks;
+        s = test::step(s, cb);
+        if (s.ball_vel.r() / 0.94 > 2.99) break;
+    }
+    EXPECT_EQ(kicks, 3);  // see KickTable.FullSpeedNeedsMoreThanOneKick...
+    EXPECT_NEAR(s.ball_vel.x / 0.94, 3.0, 1e-6);
+    EXPECT_NEAR(s.ball_vel.y, 0.0, 1e-6);
+}
+
+TEST(HoldBall, MovesTheBallAwayFromTheOpponent) {
+    Scene s;
+    s.ball = {0.6, 0.0};
+    s.opponents.push_back({{1.8, 0.0}, {0.0, 0.0}, 180.0});
+    HoldBall h;
+    h.table = &table();
+    const auto p = h.plan(ActionContext(test::makeWorld(s)));
+    ASSERT_TRUE(p);
+    // Now 1.2 m from him (inside his reach next cycle): moved well out of it.
+    EXPECT_GT(p->first.dist({1.8, 0.0}), 1.085 + 0.5);
+    EXPECT_LT(p->first.r(), kickable());
+}
+
+TEST(StopBall, StopsASlowBallDead) {
+    Scene s;
+    s.ball = {0.6, 0.0};
+    s.ball_vel = {0.5, 0.2};
+    CommandBuffer cb;
+    ASSERT_TRUE(StopBall().execute(test::makeWorld(s), cb));
+    const Scene n = test::step(s, cb);
+    EXPECT_NEAR(n.ball_vel.r(), 0.0, 1e-6);
+    EXPECT_NEAR(n.ball.x, 0.6, 1e-6);
+}
+
+TEST(ClearBall, KicksHardAwayFromTheOpponentsLine) {
+    Scene s;
+    s.self_pos = {-40.0, 0.0};
+    s.ball = {-39.4, 0.0};
+    s.opponents.push_back({{-30.0, 0.0}, {0.0, 0.0}, 180.0});
+    const auto p = ClearBall::plan(ActionContext(test::makeWorld(s)));
+    ASSERT_TRUE(p);
+    EXPECT_GT(std::fabs(p->first.degree()), 15.0);  // not straight at him
+    EXPECT_LT(std::fabs(p->first.degree()), 90.0);  // and still away from our goal
+    EXPECT_GT(p->second.power, 90.0);
+}
+
+// ---------------------------------------------------------------- tackle, goalie
+
+TEST(TackleToward, TacklesOnlyWithAGoodChance) {
+    Scene s;
+    s.ball = {1.0, 0.0};  // in front: fail (1/2)^6 (tackle_dist 2, exponent 6)
+    CommandBuffer cb;
+    ASSERT_TRUE((TackleToward{AngleDeg(30.0), 0.8, false}.execute(test::makeWorld(s), cb)));
+    EXPECT_EQ(cb.body(), "(tackle 30)");
+    EXPECT_NEAR(TackleToward::probability(test::makeWorld(s)), 1.0 - std::pow(0.5, 6), 1e-9);
+    s.ball = {-0.5, 0.0};  // behind: tackle_back_dist 0
+    CommandBuffer none;
+    EXPECT_FALSE((TackleToward{AngleDeg(0.0), 0.8, false}.execute(test::makeWorld(s), none)));
+}
+
+TEST(Goalie, CatchesInThePenaltyAreaOnlyAndGuardsTheLine) {
+    Scene s;
+    s.goalie = true;
+    s.self_pos = {-50.0, 0.0};
+    s.ball = {-49.3, 0.5};
+    CommandBuffer cb;
+    ASSERT_TRUE(GoalieCatch().execute(test::makeWorld(s), cb));
+    EXPECT_EQ(cb.body().rfind("(catch ", 0), 0u);
+    s.self_pos = {-30.0, 0.0};
+    s.ball = {-29.3, 0.0};
+    CommandBuffer outside;
+    EXPECT_FALSE(GoalieCatch().execute(test::makeWorld(s), outside));
+    const Vector2D g = GoalieMove::guardPoint({-30.0, 10.0}, 4.0);
+    EXPECT_NEAR(g.dist({-52.5, 0.0}), 4.0, 1e-9);
+    EXPECT_NEAR(std::atan2(g.y, g.x + 52.5), std::atan2(10.0, 22.5), 1e-9);
+}
+
+// ---------------------------------------------------------------- neck, view
+
+TEST(Neck, LooksAtTheBallFromWhereTheBodyWillFace) {
+    Scene s;
+    s.ball = {0.0, 10.0};  // 90 degrees to the right (y down)
+    const WorldModel wm = test::makeWorld(s);
+    CommandBuffer cb;
+    cb.setBody("(turn 40)");  // the body will face 40: the neck needs 50 more
+    ASSERT_TRUE(NeckToBall().execute(wm, cb));
+    const auto cmds = parsePlayerCommands(cb.neck());
+    ASSERT_EQ(cmds.size(), 1u);
+    EXPECT_NEAR(std::get<TurnNeckCommand>(cmds[0]).moment, 50.0, 1e-3);
+    // Straight behind is beyond the neck's reach: it turns as far as it can.
+    Scene b;
+    b.ball = {-10.0, 0.0};
+    CommandBuffer back;
+    EXPECT_FALSE(NeckToBall().execute(test::makeWorld(b), back));
+    EXPECT_NEAR(std::fabs(std::get<TurnNeckCommand>(parsePlayerCommands(back.neck())[0]).moment),
+                90.0, 1e-9);
+}
+
+TEST(Neck, KeepsTheBallInViewWhileLookingAtStalePlayers) {
+    Scene s;
+    s.ball = {10.0, 0.0};
+    const WorldModel wm = test::makeWorld(s);
+    CommandBuffer cb;
+    ASSERT_TRUE(NeckBallAndPlayers().execute(wm, cb));
+    const double moment = std::get<TurnNeckCommand>(parsePlayerCommands(cb.neck())[0]).moment;
+    // The normal view is 120 wide: the ball (straight ahead) stays within 60 - 8 degrees.
+    EXPECT_LE(std::fabs(moment), 52.0 + 1e-9);
+}
+
+TEST(View, NarrowNearTheBallWideWhenLost) {
+    Scene s;
+    s.ball = {5.0, 0.0};
+    EXPECT_EQ(chooseViewWidth(test::makeWorld(s)), ViewWidth::Narrow);
+    s.ball = {30.0, 0.0};
+    s.opponents.push_back({{45.0, 10.0}, {0.0, 0.0}, 0.0});
+    EXPECT_EQ(chooseViewWidth(test::makeWorld(s)), ViewWidth::Normal);
+    s.ball = {50.0, 30.0};
+    EXPECT_EQ(chooseViewWidth(test::makeWorld(s)), ViewWidth::Wide);
+}
+
+}  // namespace
+}  // namespace ss2d
