@@ -5,3 +5,5 @@ ss2d_add_test(agent_test
 # Replays the recorded sessions through the real binaries.
 ss2d_add_test(replay_fixtures_test SOURCES replay_fixtures_test.cpp LABELS fixtures)
 add_dependencies(replay_fixtures_test sample_player sample_coach)
+target_compile_definitions(replay_fixtures_test PRIVATE
+  SS2D_FORMATION_DIR="${PROJECT_SOURCE_DIR}/formations-dt")
