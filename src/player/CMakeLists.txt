@@ -5,6 +5,7 @@ add_library(ss2d_chain STATIC
   chain_action/chain_search.cpp
   chain_action/state_builder.cpp
   strategy.cpp
+  defense.cpp
 )
 target_include_directories(ss2d_chain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ss2d_chain PUBLIC ss2d_world ss2d_physics ss2d_formation)

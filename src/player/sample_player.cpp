@@ -5,8 +5,9 @@
 #include <cmath>
 
 #include "action/action.h"
-#include "geom/angle_deg.h"
 #include "chain_action/state_builder.h"
+#include "defense.h"
+#include "geom/angle_deg.h"
 #include "protocol/command.h"
 
 namespace ss2d {
@@ -70,6 +71,20 @@ void SamplePlayer::lookAtBall(CommandBuffer& commands) {
     // and looks at the stalest nearby players (aimed from this cycle's body command).
     ChangeView().execute(world(), commands);
     NeckBallAndPlayers().execute(world(), commands);
+}
+
+double SamplePlayer::positioningPower(const Vector2D& target) const {
+    // Sprint only where it matters: far from our place, their ball, or the ball near our goal.
+    // Otherwise
+    // save stamina, and more of it the more tired we are (effort drops below 40% of the max).
+    const double stamina = world().self().stamina / game().server_param.stamina_max;
+    const double dist = world().self().pos.dist(target);
+    const bool danger =
+        (world().ball().known() && world().ball().pos.x < -30.0) || !Strategy::ourBall(world());
+    double power = dist > 10.0 || danger ? 90.0 : dist > 4.0 ? 60.0 : 30.0;
+    if (stamina < 0.6) power = std::min(power, 50.0);
+    if (stamina < 0.4 && !danger) power = std::min(power, 25.0);
+    return power;
 }
 
 void SamplePlayer::goTo(const Vector2D& target, double tolerance, double power,
@@ -182,14 +197,22 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     const auto result = (set_play ? restart_search_ : search_).search(root, ctx);
     if (!result.path.empty()) {
         const chain::Action& first = result.path.front();
-        debugLog().text(DebugLog::kActionChain,
-                        "chain " + chain::kindName(first.kind) + " to " + std::to_string(first.to) +
-                            " value " + std::to_string(result.value) + " nodes " +
-                            std::to_string(result.nodes) + " ms " +
-                            std::to_string(result.elapsed_ms));
+        debugLog().text(DebugLog::kActionChain, "chain " + chain::kindName(first.kind) + " to " +
+                                                    std::to_string(first.to) + " value " +
+                                                    std::to_string(result.value) + " nodes " +
+                                                    std::to_string(result.nodes) + " ms " +
+                                                    std::to_string(result.elapsed_ms));
         debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
                         first.target.x, first.target.y, "red");
-        if (execute(first, commands)) {
+        // From our own third a risky pass is a gift: only a clearly safe one, else clear.
+        const bool risky = world().ball().pos.x < -25.0 && first.kind != chain::Kind::Shoot &&
+                           first.kind != chain::Kind::Clear && first.safety_margin < 3;
+        if (risky) {
+            if (ClearBall().execute(world(), commands)) {
+                if (set_play) set_play_kick_cycle_ = game().time.cycle;
+                return true;
+            }
+        } else if (execute(first, commands)) {
             if (set_play) set_play_kick_cycle_ = game().time.cycle;
             return true;
         }
@@ -238,11 +261,11 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
     const PlayMode m = game().mode;
     // Goal kicks and the free kick after a catch are the goalie's; the rest go to the field
     // player nearest the ball.
-    const bool goalie_restart = m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight ||
-                                ((m == PlayMode::FreeKickLeft || m == PlayMode::FreeKickRight) &&
-                                 world().ball().pos.x < -ServerParam::PENALTY_AREA_X &&
-                                 std::fabs(world().ball().pos.y) <
-                                     ServerParam::PENALTY_AREA_HALF_WIDTH);
+    const bool goalie_restart =
+        m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight ||
+        ((m == PlayMode::FreeKickLeft || m == PlayMode::FreeKickRight) &&
+         world().ball().pos.x < -ServerParam::PENALTY_AREA_X &&
+         std::fabs(world().ball().pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH);
     bool taker = goalie_restart ? goalie() : !goalie();
     if (taker && !goalie_restart) {
         const double mine = world().ball().dist_from_self;
@@ -267,7 +290,8 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
         TurnToPoint{Vector2D(52.5, 0.0), 10.0}.execute(world(), commands);
         return true;
     }
-    return playTheBall(commands) || kickTowardGoal(commands) || ClearBall().execute(world(), commands);
+    return playTheBall(commands) || kickTowardGoal(commands) ||
+           ClearBall().execute(world(), commands);
 }
 
 void SamplePlayer::decideGoalie(CommandBuffer& commands) {
@@ -295,7 +319,7 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
     const BallObject& ball = world().ball();
     if (takeSetPlay(commands)) return;
     if (ourSetPlay()) {
-        goTo(homePosition(), 1.0, 70.0, commands);
+        goTo(homePosition(), 1.0, positioningPower(homePosition()), commands);
         return;
     }
     if (playTheBall(commands)) return;
@@ -303,20 +327,39 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
         // Keep the required distance at their set play.
         Vector2D home = homePosition();
         if (home.dist(ball.pos) < 10.0) home = ball.pos + (home - ball.pos).setLength(10.0);
-        goTo(home, 1.0, 60.0, commands);
+        goTo(home, 1.0, positioningPower(home), commands);
         return;
     }
     // Go for the ball when no teammate gets there sooner, to where we would meet it.
     const int mine = world().selfInterceptCycle();
     const InterceptResult* mate = world().fastestTeammate();
+    const InterceptResult* opp = world().fastestOpponent();
     if ((!mate || mine <= mate->cycle) && mine < InterceptTable::kHorizon && !restartLock()) {
         if (Intercept().execute(world(), commands)) return;
         const auto* me = world().intercept().fastest([](int id) { return id == -1; });
         goTo(me ? me->point : ball.pos, 0.5, 100.0, commands);
         return;
     }
-    const double power = world().self().stamina > 4000.0 ? 70.0 : 40.0;
-    goTo(homePosition(), 3.0, power, commands);
+    const bool their_ball = !Strategy::ourBall(world());
+    const bool fresh = world().self().stamina > 3500.0;
+    if (their_ball && opp && (fresh || ball.pos.x < -30.0)) {
+        // Block the dribbler on his way to our goal if we are the one who gets there first.
+        const auto plan =
+            planBlock(game().server_param, opp->point, opp->cycle,
+                      Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0), fieldBlockers(world()));
+        if (plan && plan->unum == game().unum && plan->point.dist(homePosition()) < 20.0) {
+            debugLog().circle(DebugLog::kBlock, plan->point.x, plan->point.y, 0.5, "blue");
+            goTo(plan->point, 0.5, 100.0, commands);
+            return;
+        }
+    }
+    Vector2D target = homePosition();
+    if (their_ball && (strategy_.role(game().unum) == "CB" || strategy_.role(game().unum) == "SB" ||
+                       strategy_.role(game().unum) == "DH")) {
+        // Defenders mark the opponent nearest to their place.
+        if (const auto spot = markSpot(world(), target)) target = *spot;
+    }
+    goTo(target, their_ball ? 1.0 : 3.0, positioningPower(target), commands);
 }
 
 }  // namespace ss2d

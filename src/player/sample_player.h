@@ -38,6 +38,7 @@ class SamplePlayer final : public PlayerAgent {
     // Built for our player type on first use (and again if the type changes).
     const KickTable& kickTable();
     void goTo(const Vector2D& target, double tolerance, double power, CommandBuffer& commands);
+    double positioningPower(const Vector2D& target) const;
     void turn(double angle, CommandBuffer& commands);
     void scan(CommandBuffer& commands);
     void lookAtBall(CommandBuffer& commands);
@@ -49,7 +50,8 @@ class SamplePlayer final : public PlayerAgent {
 
     Strategy strategy_;
     chain::ChainSearch search_;
-    chain::ChainSearch restart_search_{restartGenerators(), chain::FieldEvaluator(), {2, 300, 10.0}};
+    chain::ChainSearch restart_search_{
+        restartGenerators(), chain::FieldEvaluator(), {2, 300, 10.0}};
     static std::vector<std::unique_ptr<chain::Generator>> restartGenerators();
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
     int mode_since_ = 0;            // cycle the current play mode began

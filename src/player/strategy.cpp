@@ -7,11 +7,11 @@ namespace fs = formation_situation;
 bool Strategy::load(const std::string& dir, std::string* error) {
     auto set = FormationSet::load(dir, error);
     if (!set) return false;
-    for (const char* need : {fs::kBeforeKickOff, fs::kNormalOffense, fs::kNormalDefense,
-                             fs::kKickInOur, fs::kKickInOpp, fs::kCornerOur, fs::kCornerOpp,
-                             fs::kFreeKickOur, fs::kFreeKickOpp, fs::kIndirectFreeKickOur,
-                             fs::kIndirectFreeKickOpp, fs::kGoalKickOur, fs::kGoalKickOpp,
-                             fs::kGoalieCatchOur}) {
+    for (const char* need :
+         {fs::kBeforeKickOff, fs::kNormalOffense, fs::kNormalDefense, fs::kKickInOur,
+          fs::kKickInOpp, fs::kCornerOur, fs::kCornerOpp, fs::kFreeKickOur, fs::kFreeKickOpp,
+          fs::kIndirectFreeKickOur, fs::kIndirectFreeKickOpp, fs::kGoalKickOur, fs::kGoalKickOpp,
+          fs::kGoalieCatchOur}) {
         if (!set->find(need)) {
             if (error) *error = dir + ": no formation '" + need + "' (" + need + ".conf)";
             return false;
@@ -72,10 +72,10 @@ std::string Strategy::situationName(const WorldModel& wm) const {
             if (side == Side::Neutral) return ourBall(wm) ? fs::kNormalOffense : fs::kNormalDefense;
             // Free kicks, fouls and offsides: a free kick for one side.
             {
-                const bool offender_named = m == PlayMode::OffsideLeft || m == PlayMode::OffsideRight ||
-                                            m == PlayMode::FoulChargeLeft ||
-                                            m == PlayMode::FoulChargeRight ||
-                                            m == PlayMode::FoulPushLeft || m == PlayMode::FoulPushRight;
+                const bool offender_named =
+                    m == PlayMode::OffsideLeft || m == PlayMode::OffsideRight ||
+                    m == PlayMode::FoulChargeLeft || m == PlayMode::FoulChargeRight ||
+                    m == PlayMode::FoulPushLeft || m == PlayMode::FoulPushRight;
                 const bool ours_kick = offender_named ? !ours : ours;
                 return ours_kick ? fs::kFreeKickOur : fs::kFreeKickOpp;
             }
@@ -86,8 +86,8 @@ Vector2D Strategy::homePosition(const WorldModel& wm, int unum) const {
     const std::string name = situationName(wm);
     const Formation* f = set_.find(name);
     if (!f) f = set_.find(fs::kNormalDefense);
-    const Vector2D ball = name == fs::kBeforeKickOff || !wm.ball().known() ? Vector2D(0.0, 0.0)
-                                                                            : wm.ball().pos;
+    const Vector2D ball =
+        name == fs::kBeforeKickOff || !wm.ball().known() ? Vector2D(0.0, 0.0) : wm.ball().pos;
     return f->position(unum, ball);
 }
 

@@ -13,7 +13,7 @@ namespace ss2d {
 // situation in the formation directory (see formations-dt/README.md); change the files, or
 // the mapping in situationName(), to change how the team stands.
 class Strategy {
-public:
+  public:
     // Loads every formation the team needs; fails (with the file and line in *error) on a
     // broken file or a missing situation.
     bool load(const std::string& dir, std::string* error);
@@ -29,7 +29,7 @@ public:
     // doubt going to them.
     static bool ourBall(const WorldModel& wm);
 
-private:
+  private:
     FormationSet set_;
 };
 

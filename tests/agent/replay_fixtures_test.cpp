@@ -64,7 +64,7 @@ TEST(ReplayFixtures, EveryRecordingReplaysByteForByte) {
         std::string cmd = bin + (f.coach ? "/sample_coach" : "/sample_player") +
                           " --offline-client-mode --offline-log '" + f.path.string() + "' --team " +
                           f.team + " --log-dir '" + out_dir + "'" + (f.goalie ? " --goalie" : "") +
-                          " 2>&1";
+                          (f.coach ? "" : " --formation-dir '" SS2D_FORMATION_DIR "'") + " 2>&1";
         const int status = std::system(cmd.c_str());
         ASSERT_TRUE(WIFEXITED(status)) << cmd;
         EXPECT_EQ(WEXITSTATUS(status), 0)

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "geom/vector2d.h"
+#include "param/player_type.h"
+#include "param/server_param.h"
+#include "world/world_model.h"
+
+namespace ss2d {
+
+// Cyrus2D-style blocking: the opponent who will have the ball is expected to dribble toward our
+// goal (0.7 m per cycle, the paper's figure); the defender who can stand on that path first,
+// before the dribbler gets there, blocks it. Everyone computes the same assignment from his
+// own world model, so one player goes and the others keep the shape.
+struct Blocker {
+    int unum = 0;
+    Vector2D pos;
+    const PlayerType* type = nullptr;
+};
+
+struct BlockPlan {
+    int unum = 0;    // who blocks
+    Vector2D point;  // where
+    int cycle = 0;   // when he is there
+};
+
+// `start`: where the opponent gets the ball, `start_cycle` cycles from now; `goal`: the point
+// he heads for. Returns nothing when no blocker gets ahead of him within `horizon` cycles.
+std::optional<BlockPlan> planBlock(const ServerParam& sp, const Vector2D& start, int start_cycle,
+                                   const Vector2D& goal, const std::vector<Blocker>& blockers,
+                                   int horizon = 30, double dribble_speed = 0.7);
+
+// The blockers from the world model: self and recently seen teammates, goalie excluded.
+std::vector<Blocker> fieldBlockers(const WorldModel& wm);
+
+// Marking: the spot goal-side of the opponent nearest to `home` (within `radius`), or nothing.
+std::optional<Vector2D> markSpot(const WorldModel& wm, const Vector2D& home, double radius = 10.0);
+
+}  // namespace ss2d
