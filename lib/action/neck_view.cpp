@@ -8,18 +8,6 @@
 
 namespace ss2d {
 
-double viewHalfWidth(ViewWidth w) {
-    switch (w) {
-        case ViewWidth::Narrow:
-            return 30.0;
-        case ViewWidth::Normal:
-            return 60.0;
-        case ViewWidth::Wide:
-            return 90.0;
-    }
-    return 60.0;
-}
-
 namespace {
 
 // Body and position next cycle, with this cycle's body command but no neck command.
@@ -51,7 +39,7 @@ bool NeckToPoint::execute(const WorldModel& world, CommandBuffer& commands) cons
     const double rel = ((point - next.self.pos).th() - next.self.body).degree();
     const double neck = std::clamp(rel, sp.minneckang, sp.maxneckang);
     setNeckTo(world, neck, commands);
-    return std::fabs(rel - neck) < viewHalfWidth(nextWidth(world, commands));
+    return std::fabs(rel - neck) < visibleHalfAngle(nextWidth(world, commands));
 }
 
 bool NeckToBall::execute(const WorldModel& world, CommandBuffer& commands) const {
@@ -62,7 +50,7 @@ bool NeckToBall::execute(const WorldModel& world, CommandBuffer& commands) const
 
 bool NeckScan::execute(const WorldModel& world, CommandBuffer& commands) const {
     const ServerParam& sp = world.game().server_param;
-    const double width = 2.0 * viewHalfWidth(nextWidth(world, commands));
+    const double width = 2.0 * visibleHalfAngle(nextWidth(world, commands));
     const double neck = world.self().neck;
     // Move a view width on; at the end, start again from the other limit.
     double next = neck + width * 0.9;
@@ -76,7 +64,7 @@ bool NeckBallAndPlayers::execute(const WorldModel& world, CommandBuffer& command
     if (!ball.known()) return NeckScan{}.execute(world, commands);
     const ServerParam& sp = world.game().server_param;
     const EffectPrediction next = predictEffect(world, commands);
-    const double half = viewHalfWidth(nextWidth(world, commands));
+    const double half = visibleHalfAngle(nextWidth(world, commands));
     const Vector2D me = next.self.pos;
     const AngleDeg body = next.self.body;
     const double ball_rel = ((next.ball.pos - me).th() - body).degree();

@@ -91,7 +91,12 @@ enum class ViewQuality { High, Low };
 enum class ViewWidth { Narrow, Normal, Wide };
 enum class Card { None, Yellow, Red };
 
-std::string_view viewWidthName(ViewWidth w);      // "narrow" / "normal" / "wide"
+std::string_view viewWidthName(ViewWidth w);  // "narrow" / "normal" / "wide"
+// Half the visible angle in degrees for a view width, under synch_see (protocol 18+):
+// visible_angle 90 times 2/3, 4/3 or 2 for narrow, normal and wide.
+constexpr double visibleHalfAngle(ViewWidth w) {
+    return w == ViewWidth::Narrow ? 30.0 : w == ViewWidth::Normal ? 60.0 : 90.0;
+}
 std::string_view viewQualityName(ViewQuality q);  // "high" / "low"
 
 // Raw (name, value) pairs in server order; string values keep no quotes.

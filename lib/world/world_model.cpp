@@ -533,17 +533,7 @@ void WorldModel::updatePlayersFromSight(const SeeMessage& m) {
 }
 
 bool WorldModel::inViewCone(const Vector2D& p, double margin_deg) const {
-    const double half = [&] {
-        switch (self_.view_width) {
-            case ViewWidth::Narrow:
-                return 30.0;
-            case ViewWidth::Normal:
-                return 60.0;
-            case ViewWidth::Wide:
-                return 90.0;
-        }
-        return 60.0;
-    }();
+    const double half = visibleHalfAngle(self_.view_width);
     const double rel = AngleDeg::normalize((p - self_.pos).th().degree() - self_.head());
     return std::fabs(rel) < half - margin_deg;
 }

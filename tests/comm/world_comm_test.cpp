@@ -1,6 +1,7 @@
 // The say codec wired into the world model: what a teammate says lands in WorldModel.
 #include <gtest/gtest.h>
 
+#include "../common/world_feed.h"
 #include "comm/say_codec.h"
 #include "protocol/parser.h"
 #include "world/world_model.h"
@@ -8,20 +9,8 @@
 namespace ss2d {
 namespace {
 
-std::string senseBody(int t) {
-    return "(sense_body " + std::to_string(t) +
-           " (view_mode high normal) (stamina 8000 1 130600) (speed 0 0) (head_angle 0) "
-           "(kick 0) (dash 0) (turn 0) (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0) "
-           "(change_focus 0) (arm (movable 0) (expires 0) (target 0 0) (count 0)) (focus (target "
-           "none) (count 0)) (tackle (expires 0) (count 0)) (collision none) (foul  (charged 0) "
-           "(card none)) (focus_point 0 0))";
-}
-
-void feed(WorldModel& w, const std::string& text) {
-    auto parsed = parsePlayerMessage(text);
-    ASSERT_TRUE(parsed.ok()) << parsed.error.reason << ": " << text;
-    w.handle(*parsed.value);
-}
+using test::feed;
+using test::senseBody;
 
 std::string say(const std::vector<comm::Item>& items) {
     const comm::EncodeResult e = comm::encode(items);
