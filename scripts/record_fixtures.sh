@@ -12,7 +12,7 @@
 set -eu
 here="$(cd "$(dirname "$0")/.." && pwd)"
 server="${RCSSSERVER:-$(command -v rcssserver || true)}"
-half_time=115
+half_time=125
 keep="ss2dA-1 ss2dA-2 ss2dA-3 ss2dA-4 ss2dA-6 ss2dA-8 ss2dA-10 ss2dA-11 ss2dB-1 ss2dB-3 ss2dB-5 ss2dB-7 ss2dB-9 ss2dB-11 ss2dA-coach"
 out="$here/tests/data/fixtures.tar.xz"
 port=${FIXTURE_PORT:-16100}

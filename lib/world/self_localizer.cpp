@@ -91,6 +91,17 @@ bool SelfLocalizer::consistent(const Particle& p, const std::vector<LandmarkSigh
 bool SelfLocalizer::update(const std::vector<LandmarkSighting>& all_landmarks,
                            const std::optional<LineSighting>& line, double neck) {
     if (all_landmarks.empty()) return false;
+    // Which side of the seen line we stand on comes from our own estimate; when that is wrong
+    // (or we are lost) nothing fits, so try the other side, then no line at all.
+    const bool outside = valid() && (std::fabs(pos_.x) > 52.5 || std::fabs(pos_.y) > 34.0);
+    if (updateWith(all_landmarks, line, outside, neck)) return true;
+    if (!line) return false;
+    if (updateWith(all_landmarks, line, !outside, neck)) return true;
+    return updateWith(all_landmarks, std::nullopt, false, neck);
+}
+
+bool SelfLocalizer::updateWith(const std::vector<LandmarkSighting>& all_landmarks,
+                               const std::optional<LineSighting>& line, bool outside, double neck) {
     std::vector<LandmarkSighting> landmarks = all_landmarks;
     std::sort(
         landmarks.begin(), landmarks.end(),
@@ -101,7 +112,6 @@ bool SelfLocalizer::update(const std::vector<LandmarkSighting>& all_landmarks,
     head_lo_ = -180.0;
     head_hi_ = 180.0;
     if (line) {
-        const bool outside = valid() && (std::fabs(pos_.x) > 52.5 || std::fabs(pos_.y) > 34.0);
         const Interval h = headFromLine(*line, outside);
         head_lo_ = h.lo;
         head_hi_ = h.hi;

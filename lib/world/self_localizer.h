@@ -61,6 +61,8 @@ class SelfLocalizer {
     struct Particle {
         double x, y, body;
     };
+    bool updateWith(const std::vector<LandmarkSighting>& landmarks,
+                    const std::optional<LineSighting>& line, bool outside, double neck);
     bool consistent(const Particle& p, const std::vector<LandmarkSighting>& landmarks,
                     double neck) const;
     void summarise();

@@ -6,6 +6,7 @@
 
 #include "action/action.h"
 #include "chain_action/state_builder.h"
+#include "comm/say_codec.h"
 #include "defense.h"
 #include "geom/angle_deg.h"
 #include "protocol/command.h"
@@ -214,6 +215,9 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
             }
         } else if (execute(first, commands)) {
             if (set_play) set_play_kick_cycle_ = game().time.cycle;
+            if (first.to != 0 && first.to != game().unum) {
+                announced_pass_ = comm::PassItem{first.to, first.target};
+            }
             return true;
         }
     }
@@ -254,6 +258,31 @@ void SamplePlayer::decide(CommandBuffer& commands) {
     }
     // After the body command: the neck aims from where the body will be and face.
     lookAtBall(commands);
+    say(commands);
+}
+
+void SamplePlayer::say(CommandBuffer& commands) {
+    // One message a cycle reaches each teammate, so only the player at the ball speaks: the
+    // pass he just played (the receiver learns where to go), else the ball as he sees it.
+    std::vector<comm::Item> items;
+    if (announced_pass_) {
+        items.push_back(*announced_pass_);
+        announced_pass_.reset();
+    } else {
+        const BallObject& ball = world().ball();
+        const InterceptResult* mate = world().fastestTeammate();
+        const bool at_ball =
+            world().selfKickable() || (!mate || world().selfInterceptCycle() <= mate->cycle);
+        if (!at_ball || ball.seen_count > 0 || ball.dist_from_self > 30.0) return;
+        items.push_back(comm::BallItem{ball.pos, ball.vel, 0});
+    }
+    items.push_back(comm::StaminaItem{world().self().stamina / game().server_param.stamina_max});
+    const auto encoded =
+        comm::encode(items, static_cast<std::size_t>(game().server_param.say_msg_size));
+    if (encoded.text.empty()) return;
+    const std::string cmd =
+        command::say(encoded.text, static_cast<std::size_t>(game().server_param.say_msg_size));
+    if (!cmd.empty()) commands.setSay(cmd);
 }
 
 bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
@@ -330,11 +359,16 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
         goTo(home, 1.0, positioningPower(home), commands);
         return;
     }
-    // Go for the ball when no teammate gets there sooner, to where we would meet it.
+    // Go for the ball when no teammate gets there sooner, to where we would meet it; a pass
+    // announced to us is ours to meet whatever the others' estimate.
     const int mine = world().selfInterceptCycle();
     const InterceptResult* mate = world().fastestTeammate();
     const InterceptResult* opp = world().fastestOpponent();
-    if ((!mate || mine <= mate->cycle) && mine < InterceptTable::kHorizon && !restartLock()) {
+    const auto pass = world().heardPass();
+    const bool pass_to_me =
+        pass && pass->receiver == game().unum && game().time.cycle - pass->time.cycle <= 20;
+    if ((pass_to_me || !mate || mine <= mate->cycle) && mine < InterceptTable::kHorizon &&
+        !restartLock()) {
         if (Intercept().execute(world(), commands)) return;
         const auto* me = world().intercept().fastest([](int id) { return id == -1; });
         goTo(me ? me->point : ball.pos, 0.5, 100.0, commands);
@@ -356,8 +390,11 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
     Vector2D target = homePosition();
     if (their_ball && (strategy_.role(game().unum) == "CB" || strategy_.role(game().unum) == "SB" ||
                        strategy_.role(game().unum) == "DH")) {
-        // Defenders mark the opponent nearest to their place.
-        if (const auto spot = markSpot(world(), target)) target = *spot;
+        // Defenders mark the opponent nearest to their place, but never leave the line ahead
+        // of it: a defender pulled upfield is a defender the dribbler has passed.
+        if (const auto spot = markSpot(world(), target, 7.0)) {
+            target = Vector2D(std::min(spot->x, target.x + 2.0), spot->y);
+        }
     }
     goTo(target, their_ball ? 1.0 : 3.0, positioningPower(target), commands);
 }

@@ -5,6 +5,7 @@
 #include "action/kick_table.h"
 #include "agent/player_agent.h"
 #include "chain_action/chain_search.h"
+#include "comm/say_codec.h"
 #include "strategy.h"
 
 namespace ss2d {
@@ -39,6 +40,8 @@ class SamplePlayer final : public PlayerAgent {
     const KickTable& kickTable();
     void goTo(const Vector2D& target, double tolerance, double power, CommandBuffer& commands);
     double positioningPower(const Vector2D& target) const;
+    // The say message of this cycle (lib/comm), if we have something worth telling.
+    void say(CommandBuffer& commands);
     void turn(double angle, CommandBuffer& commands);
     void scan(CommandBuffer& commands);
     void lookAtBall(CommandBuffer& commands);
@@ -56,6 +59,7 @@ class SamplePlayer final : public PlayerAgent {
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
     int mode_since_ = 0;            // cycle the current play mode began
     PlayMode last_mode_ = PlayMode::BeforeKickOff;
+    std::optional<comm::PassItem> announced_pass_;  // told to the receiver next
     std::unique_ptr<KickTable> kick_table_;
 };
 

@@ -15,8 +15,8 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
-#include <set>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -521,6 +521,13 @@ TEST(PhysicsFixture, Kicks) {
         for (const auto& rec : recs) {
             // A set play began: the referee may have placed the ball.
             if (rec.f.referee_cycles.count(t) || rec.f.referee_cycles.count(t + 1)) usable = false;
+        }
+        // A goal post may have bounced the ball back (the kick model knows no posts).
+        for (double px : {-ServerParam::PITCH_HALF_LENGTH, ServerParam::PITCH_HALF_LENGTH}) {
+            for (double py :
+                 {-ServerParam::DEFAULT_GOAL_WIDTH / 2, ServerParam::DEFAULT_GOAL_WIDTH / 2}) {
+                if (ball1.dist({px, py}) < 2.0 || ball.dist({px, py}) < 2.0) usable = false;
+            }
         }
         for (const FullStatePlayer& p : fs1->players) {
             if (ball1.dist({p.x, p.y}) < 0.4) usable = false;  // ball collision after the kick
