@@ -180,35 +180,36 @@ bool PlayerAgent::seeDueThisCycle() const {
 
 void PlayerAgent::updateGameState(const PlayerMessage& message) {
     world_.handle(message);
-    std::visit(Overloaded{
-                   [&](const ServerParamMessage& m) {
-                       ServerParam probe;
-                       for (const auto& name : probe.apply(m.values)) {
-                           if (session_.firstTime("server_param " + name)) {
-                               debug_log_.text(DebugLog::kSystem, "unknown server_param " + name);
-                           }
-                       }
-                   },
-                   [&](const SenseBodyMessage& m) {
-                       last_sense_cycle_ = m.time;
-                       debug_log_.setTime(game_.time);
-                   },
-                   [&](const SeeMessage& m) { last_see_cycle_ = m.time; },
-                   [&](const ErrorMessage& m) {
-                       ++health_.server_errors;
-                       if (session_.firstTime("error " + m.text)) {
-                           std::cerr << "sample_player " << game_.unum
-                                     << ": server error: " << m.text << '\n';
-                       }
-                       debug_log_.text(DebugLog::kSystem, "server error: " + m.text);
-                   },
-                   [&](const WarningMessage& m) {
-                       ++health_.server_warnings;
-                       debug_log_.text(DebugLog::kSystem, "server warning: " + m.text);
-                   },
-                   [&](const auto&) {},
-               },
-               message);
+    std::visit(
+        Overloaded{
+            [&](const ServerParamMessage& m) {
+                // The world applied them; a name we do not know is worth a line.
+                for (const auto& [name, value] : m.values) {
+                    if (!ServerParam::has(name) && session_.firstTime("server_param " + name)) {
+                        debug_log_.text(DebugLog::kSystem, "unknown server_param " + name);
+                    }
+                }
+            },
+            [&](const SenseBodyMessage& m) {
+                last_sense_cycle_ = m.time;
+                debug_log_.setTime(game_.time);
+            },
+            [&](const SeeMessage& m) { last_see_cycle_ = m.time; },
+            [&](const ErrorMessage& m) {
+                ++health_.server_errors;
+                if (session_.firstTime("error " + m.text)) {
+                    std::cerr << "sample_player " << game_.unum << ": server error: " << m.text
+                              << '\n';
+                }
+                debug_log_.text(DebugLog::kSystem, "server error: " + m.text);
+            },
+            [&](const WarningMessage& m) {
+                ++health_.server_warnings;
+                debug_log_.text(DebugLog::kSystem, "server warning: " + m.text);
+            },
+            [&](const auto&) {},
+        },
+        message);
 }
 
 void PlayerAgent::act() {
