@@ -765,6 +765,18 @@ bool parseFullState(Reader& r, FullStateMessage& m) {
 // ---------------------------------------------------------------------------
 // small messages
 
+// (player_type (id N) (name value)...): every pair kept, the id also as a number.
+bool parsePlayerType(Reader& rd, PlayerTypeMessage& m) {
+    if (!readParams(rd, m.values)) return false;
+    for (const auto& kv : m.values) {
+        if (kv.first == "id") {
+            if (!sexp::toInt(kv.second, m.id)) return rd.fail("bad player_type id", 0);
+            return true;
+        }
+    }
+    return rd.fail("player_type without id", 0);
+}
+
 bool parseChangePlayerType(Reader& r, ChangePlayerTypeMessage& m) {
     std::string_view first;
     if (!r.atom(first, "unum")) return false;
@@ -1108,16 +1120,7 @@ ParseResult<PlayerMessage> parsePlayerMessage(std::string_view text) {
         emit(PlayerParamMessage{},
              [](Reader& rd, PlayerParamMessage& m) { return readParams(rd, m.values); });
     } else if (kw == "player_type") {
-        emit(PlayerTypeMessage{}, [](Reader& rd, PlayerTypeMessage& m) {
-            if (!readParams(rd, m.values)) return false;
-            for (const auto& kv : m.values) {
-                if (kv.first == "id") {
-                    if (!sexp::toInt(kv.second, m.id)) return rd.fail("bad player_type id", 0);
-                    return true;
-                }
-            }
-            return rd.fail("player_type without id", 0);
-        });
+        emit(PlayerTypeMessage{}, parsePlayerType);
     } else if (kw == "change_player_type") {
         emit(ChangePlayerTypeMessage{}, parseChangePlayerType);
     } else if (kw == "score") {
@@ -1191,16 +1194,7 @@ ParseResult<CoachMessage> parseCoachMessage(std::string_view text) {
         emit(PlayerParamMessage{},
              [](Reader& rd, PlayerParamMessage& m) { return readParams(rd, m.values); });
     } else if (kw == "player_type") {
-        emit(PlayerTypeMessage{}, [](Reader& rd, PlayerTypeMessage& m) {
-            if (!readParams(rd, m.values)) return false;
-            for (const auto& kv : m.values) {
-                if (kv.first == "id") {
-                    if (!sexp::toInt(kv.second, m.id)) return rd.fail("bad player_type id", 0);
-                    return true;
-                }
-            }
-            return rd.fail("player_type without id", 0);
-        });
+        emit(PlayerTypeMessage{}, parsePlayerType);
     } else if (kw == "change_player_type") {
         emit(ChangePlayerTypeMessage{}, parseChangePlayerType);
     } else if (kw == "clang") {
