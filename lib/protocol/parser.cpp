@@ -1075,8 +1075,38 @@ RefereeInfo classifyRefereeMessage(std::string_view text) {
     return info;
 }
 
-ParseResult<PlayerMessage> parsePlayerMessage(std::string_view text) {
-    ParseResult<PlayerMessage> res;
+namespace {
+
+// The messages a player and an online coach both receive.
+template <class Emit>
+bool dispatchCommon(std::string_view kw, Emit& emit) {
+    if (kw == "server_param") {
+        emit(ServerParamMessage{},
+             [](Reader& rd, ServerParamMessage& m) { return readParams(rd, m.values); });
+    } else if (kw == "player_param") {
+        emit(PlayerParamMessage{},
+             [](Reader& rd, PlayerParamMessage& m) { return readParams(rd, m.values); });
+    } else if (kw == "player_type") {
+        emit(PlayerTypeMessage{}, parsePlayerType);
+    } else if (kw == "change_player_type") {
+        emit(ChangePlayerTypeMessage{}, parseChangePlayerType);
+    } else if (kw == "error") {
+        emit(ErrorMessage{}, [](Reader& rd, ErrorMessage& m) { return parseText(rd, m.text); });
+    } else if (kw == "warning") {
+        emit(WarningMessage{}, [](Reader& rd, WarningMessage& m) { return parseText(rd, m.text); });
+    } else if (kw == "think") {
+        emit(ThinkMessage{}, [](Reader& rd, ThinkMessage&) { return rd.closeList(); });
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// One message: open it, let `dispatch` (the role's own keywords) or dispatchCommon parse the
+// body, and report an unknown keyword or a malformed body with the keyword in the reason.
+template <class Variant, class Dispatch>
+ParseResult<Variant> parseMessage(std::string_view text, const char* role, Dispatch dispatch) {
+    ParseResult<Variant> res;
     std::string_view kw;
     if (!openMessage(text, res.error, kw)) return res;
     Reader r(text);
@@ -1087,57 +1117,8 @@ ParseResult<PlayerMessage> parsePlayerMessage(std::string_view text) {
         ok = run(r, msg, fn);
         if (ok) res.value.emplace(std::move(msg));
     };
-    if (kw == "see") {
-        emit(SeeMessage{}, parseSee);
-    } else if (kw == "sense_body") {
-        emit(SenseBodyMessage{}, parseSenseBody);
-    } else if (kw == "hear") {
-        emit(HearMessage{}, parseHear);
-    } else if (kw == "fullstate") {
-        emit(FullStateMessage{}, parseFullState);
-    } else if (kw == "init") {
-        emit(InitMessage{}, [](Reader& rd, InitMessage& m) {
-            std::string_view pm;
-            if (!parseInitSide(rd, m.side) || !rd.integer(m.unum, "unum") ||
-                !rd.atom(pm, "play mode"))
-                return false;
-            m.play_mode.assign(pm.data(), pm.size());
-            m.mode = playModeFromName(pm);
-            return rd.expect(Tok::RParen, "')'");
-        });
-    } else if (kw == "reconnect") {
-        emit(ReconnectMessage{}, [](Reader& rd, ReconnectMessage& m) {
-            std::string_view pm;
-            if (!parseInitSide(rd, m.side) || !rd.atom(pm, "play mode")) return false;
-            m.play_mode.assign(pm.data(), pm.size());
-            m.mode = playModeFromName(pm);
-            return rd.expect(Tok::RParen, "')'");
-        });
-    } else if (kw == "server_param") {
-        emit(ServerParamMessage{},
-             [](Reader& rd, ServerParamMessage& m) { return readParams(rd, m.values); });
-    } else if (kw == "player_param") {
-        emit(PlayerParamMessage{},
-             [](Reader& rd, PlayerParamMessage& m) { return readParams(rd, m.values); });
-    } else if (kw == "player_type") {
-        emit(PlayerTypeMessage{}, parsePlayerType);
-    } else if (kw == "change_player_type") {
-        emit(ChangePlayerTypeMessage{}, parseChangePlayerType);
-    } else if (kw == "score") {
-        emit(ScoreMessage{}, [](Reader& rd, ScoreMessage& m) {
-            return rd.integer(m.time, "score time") && rd.integer(m.our, "our score") &&
-                   rd.integer(m.opp, "opp score") && rd.expect(Tok::RParen, "')'");
-        });
-    } else if (kw == "ok") {
-        emit(OkMessage{}, parseOk);
-    } else if (kw == "error") {
-        emit(ErrorMessage{}, [](Reader& rd, ErrorMessage& m) { return parseText(rd, m.text); });
-    } else if (kw == "warning") {
-        emit(WarningMessage{}, [](Reader& rd, WarningMessage& m) { return parseText(rd, m.text); });
-    } else if (kw == "think") {
-        emit(ThinkMessage{}, [](Reader& rd, ThinkMessage&) { return rd.closeList(); });
-    } else {
-        res.error.reason = "unknown player message '" + std::string(kw) + "'";
+    if (!dispatch(kw, r, emit) && !dispatchCommon(kw, emit)) {
+        res.error.reason = "unknown " + std::string(role) + " message '" + std::string(kw) + "'";
         res.error.offset = 1;
         return res;
     }
@@ -1150,73 +1131,86 @@ ParseResult<PlayerMessage> parsePlayerMessage(std::string_view text) {
     return res;
 }
 
-ParseResult<CoachMessage> parseCoachMessage(std::string_view text) {
-    ParseResult<CoachMessage> res;
-    std::string_view kw;
-    if (!openMessage(text, res.error, kw)) return res;
-    Reader r(text);
-    r.lex().next();  // '('
-    r.lex().next();  // keyword
-    bool ok = false;
-    auto emit = [&](auto&& msg, auto fn) {
-        ok = run(r, msg, fn);
-        if (ok) res.value.emplace(std::move(msg));
-    };
-    if (kw == "see_global") {
-        emit(SeeGlobalMessage{}, parseSeeGlobal);
-    } else if (kw == "hear") {
-        emit(CoachHearMessage{}, parseCoachHear);
-    } else if (kw == "ok") {
-        const Token t = r.lex().peek();
-        if (t.kind == Tok::Atom && t.text == "look") {
-            r.lex().next();
-            SeeGlobalMessage m;
-            m.from_look = true;
-            emit(std::move(m), parseSeeGlobal);
-        } else {
-            emit(OkMessage{}, parseOk);
-        }
-    } else if (kw == "init") {
-        emit(CoachInitMessage{}, [](Reader& rd, CoachInitMessage& m) {
-            std::string_view a;
-            if (!rd.atom(a, "side or ok")) return false;
-            if (a == "l" || a == "r") {
-                m.side = sideFromChar(a[0]);
-                if (!rd.atom(a, "ok")) return false;
+}  // namespace
+
+ParseResult<PlayerMessage> parsePlayerMessage(std::string_view text) {
+    return parseMessage<PlayerMessage>(
+        text, "player", [](std::string_view kw, Reader&, auto& emit) {
+            if (kw == "see") {
+                emit(SeeMessage{}, parseSee);
+            } else if (kw == "sense_body") {
+                emit(SenseBodyMessage{}, parseSenseBody);
+            } else if (kw == "hear") {
+                emit(HearMessage{}, parseHear);
+            } else if (kw == "fullstate") {
+                emit(FullStateMessage{}, parseFullState);
+            } else if (kw == "init") {
+                emit(InitMessage{}, [](Reader& rd, InitMessage& m) {
+                    std::string_view pm;
+                    if (!parseInitSide(rd, m.side) || !rd.integer(m.unum, "unum") ||
+                        !rd.atom(pm, "play mode"))
+                        return false;
+                    m.play_mode.assign(pm.data(), pm.size());
+                    m.mode = playModeFromName(pm);
+                    return rd.expect(Tok::RParen, "')'");
+                });
+            } else if (kw == "reconnect") {
+                emit(ReconnectMessage{}, [](Reader& rd, ReconnectMessage& m) {
+                    std::string_view pm;
+                    if (!parseInitSide(rd, m.side) || !rd.atom(pm, "play mode")) return false;
+                    m.play_mode.assign(pm.data(), pm.size());
+                    m.mode = playModeFromName(pm);
+                    return rd.expect(Tok::RParen, "')'");
+                });
+            } else if (kw == "score") {
+                emit(ScoreMessage{}, [](Reader& rd, ScoreMessage& m) {
+                    return rd.integer(m.time, "score time") && rd.integer(m.our, "our score") &&
+                           rd.integer(m.opp, "opp score") && rd.expect(Tok::RParen, "')'");
+                });
+            } else if (kw == "ok") {
+                emit(OkMessage{}, parseOk);
+            } else {
+                return false;
             }
-            if (a != "ok") return rd.fail("expected 'ok'", rd.lex().offset());
-            return rd.expect(Tok::RParen, "')'");
+            return true;
         });
-    } else if (kw == "server_param") {
-        emit(ServerParamMessage{},
-             [](Reader& rd, ServerParamMessage& m) { return readParams(rd, m.values); });
-    } else if (kw == "player_param") {
-        emit(PlayerParamMessage{},
-             [](Reader& rd, PlayerParamMessage& m) { return readParams(rd, m.values); });
-    } else if (kw == "player_type") {
-        emit(PlayerTypeMessage{}, parsePlayerType);
-    } else if (kw == "change_player_type") {
-        emit(ChangePlayerTypeMessage{}, parseChangePlayerType);
-    } else if (kw == "clang") {
-        emit(ClangVersionMessage{}, parseClang);
-    } else if (kw == "error") {
-        emit(ErrorMessage{}, [](Reader& rd, ErrorMessage& m) { return parseText(rd, m.text); });
-    } else if (kw == "warning") {
-        emit(WarningMessage{}, [](Reader& rd, WarningMessage& m) { return parseText(rd, m.text); });
-    } else if (kw == "think") {
-        emit(ThinkMessage{}, [](Reader& rd, ThinkMessage&) { return rd.closeList(); });
-    } else {
-        res.error.reason = "unknown coach message '" + std::string(kw) + "'";
-        res.error.offset = 1;
-        return res;
-    }
-    if (!ok) {
-        res.value.reset();
-        res.error = r.error();
-        if (res.error.reason.empty()) res.error.reason = "malformed message";
-        res.error.reason = std::string(kw) + ": " + res.error.reason;
-    }
-    return res;
+}
+
+ParseResult<CoachMessage> parseCoachMessage(std::string_view text) {
+    return parseMessage<CoachMessage>(
+        text, "coach", [](std::string_view kw, Reader& r, auto& emit) {
+            if (kw == "see_global") {
+                emit(SeeGlobalMessage{}, parseSeeGlobal);
+            } else if (kw == "hear") {
+                emit(CoachHearMessage{}, parseCoachHear);
+            } else if (kw == "ok") {
+                const Token t = r.lex().peek();
+                if (t.kind == Tok::Atom && t.text == "look") {
+                    r.lex().next();
+                    SeeGlobalMessage m;
+                    m.from_look = true;
+                    emit(std::move(m), parseSeeGlobal);
+                } else {
+                    emit(OkMessage{}, parseOk);
+                }
+            } else if (kw == "init") {
+                emit(CoachInitMessage{}, [](Reader& rd, CoachInitMessage& m) {
+                    std::string_view a;
+                    if (!rd.atom(a, "side or ok")) return false;
+                    if (a == "l" || a == "r") {
+                        m.side = sideFromChar(a[0]);
+                        if (!rd.atom(a, "ok")) return false;
+                    }
+                    if (a != "ok") return rd.fail("expected 'ok'", rd.lex().offset());
+                    return rd.expect(Tok::RParen, "')'");
+                });
+            } else if (kw == "clang") {
+                emit(ClangVersionMessage{}, parseClang);
+            } else {
+                return false;
+            }
+            return true;
+        });
 }
 
 }  // namespace ss2d
