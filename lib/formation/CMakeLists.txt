@@ -5,4 +5,4 @@ add_library(ss2d_formation STATIC
   formation_set.cpp
 )
 target_include_directories(ss2d_formation PUBLIC ${PROJECT_SOURCE_DIR}/lib)
-target_link_libraries(ss2d_formation PUBLIC ss2d_geom)
+target_link_libraries(ss2d_formation PUBLIC ss2d_geom ss2d_param)

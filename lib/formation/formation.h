@@ -18,6 +18,7 @@
 
 #include "formation/triangulation.h"
 #include "geom/vector2d.h"
+#include "param/server_param.h"
 
 namespace ss2d {
 
@@ -25,8 +26,8 @@ inline constexpr int kFormationPlayers = 11;
 inline constexpr int kFormationVersion = 1;
 
 // Sample positions (ball and players) must lie within the pitch grown by this margin.
-inline constexpr double kFormationHalfLength = 52.5;
-inline constexpr double kFormationHalfWidth = 34.0;
+inline constexpr double kFormationHalfLength = ServerParam::PITCH_HALF_LENGTH;
+inline constexpr double kFormationHalfWidth = ServerParam::PITCH_HALF_WIDTH;
 inline constexpr double kFormationFieldMargin = 2.0;
 // Ball positions closer than this are duplicates (they would make needle triangles).
 inline constexpr double kFormationMinBallSpacing = 0.01;
