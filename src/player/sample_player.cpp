@@ -9,6 +9,7 @@
 #include "comm/say_codec.h"
 #include "defense.h"
 #include "geom/angle_deg.h"
+#include "physics/tackle_model.h"
 #include "protocol/command.h"
 
 namespace ss2d {
@@ -74,18 +75,29 @@ void SamplePlayer::lookAtBall(CommandBuffer& commands) {
     NeckBallAndPlayers().execute(world(), commands);
 }
 
-double SamplePlayer::positioningPower(const Vector2D& target) const {
-    // Sprint only where it matters: far from our place, their ball, or the ball near our goal.
-    // Otherwise
-    // save stamina, and more of it the more tired we are (effort drops below 40% of the max).
-    const double stamina = world().self().stamina / game().server_param.stamina_max;
-    const double dist = world().self().pos.dist(target);
-    const bool danger =
-        (world().ball().known() && world().ball().pos.x < -30.0) || !Strategy::ourBall(world());
-    double power = dist > 10.0 || danger ? 90.0 : dist > 4.0 ? 60.0 : 30.0;
-    if (stamina < 0.6) power = std::min(power, 50.0);
-    if (stamina < 0.4 && !danger) power = std::min(power, 25.0);
-    return power;
+double SamplePlayer::positioningPower(const Vector2D& target) {
+    // A player can sustain a dash of about what his recovery gives back each cycle
+    // (stamina_inc_max * recovery); the rest of the tank is for the moments that matter. Those
+    // moments: the ball behind us or near our goal while it is theirs (get goal-side), and
+    // standing offside. Below half a tank we jog until it refills to 80% (hysteresis).
+    const SelfObject& self = world().self();
+    const ServerParam& sp = game().server_param;
+    const double stamina = self.stamina / sp.stamina_max;
+    if (stamina < 0.45) recovering_ = true;
+    if (stamina > 0.8) recovering_ = false;
+    const double inc = selfPlayerType(world()).stamina_inc_max * self.recovery;
+    const BallObject& ball = world().ball();
+    const bool their_ball = !Strategy::ourBall(world());
+    const double behind = self.pos.x - target.x;  // > 0: we are upfield of our place
+    const bool goal_side_needed =
+        their_ball && (ball.pos.x < self.pos.x + 3.0 || ball.pos.x < -25.0) && behind > 1.0;
+    if (goal_side_needed) return sp.max_dash_power;
+    if (!their_ball && self.pos.x > world().offsideLineX() + 0.5) return sp.max_dash_power;
+    const double dist = self.pos.dist(target);
+    if (recovering_) return std::max(0.0, inc - 20.0);
+    if (dist < 2.0) return std::min(inc, sp.max_dash_power);
+    if (!their_ball && ball.pos.x > self.pos.x + 25.0) return std::min(inc * 1.1, sp.max_dash_power);
+    return std::min(inc * (their_ball ? 2.0 : 1.6), sp.max_dash_power);
 }
 
 void SamplePlayer::goTo(const Vector2D& target, double tolerance, double power,
@@ -285,6 +297,79 @@ void SamplePlayer::say(CommandBuffer& commands) {
     if (!cmd.empty()) commands.setSay(cmd);
 }
 
+bool SamplePlayer::tackle(CommandBuffer& commands) {
+    if (game().mode != PlayMode::PlayOn || world().selfKickable()) return false;
+    const double prob = TackleToward::probability(world());
+    if (prob <= 0.0) return false;
+    const BallObject& ball = world().ball();
+    bool opp_controls = false;
+    for (const PlayerObject* o : world().opponents()) {
+        if (o->pos_count <= 2 && world().kickableBy(*o)) opp_controls = true;
+    }
+    const InterceptResult* opp = world().fastestOpponent();
+    const int mine = world().selfInterceptCycle();
+    const bool opp_first = opp && opp->cycle <= mine;
+    // A tackle freezes us for tackle_cycles: only when the ball is theirs (or soon will be),
+    // and the surer the tackle must be the less is at stake.
+    if (!opp_controls && !opp_first) return false;
+    const double need = ball.pos.x < -30.0 ? 0.5 : ball.pos.x < 0.0 ? 0.65 : 0.8;
+    if (prob < need) return false;
+    // The direction that sends the ball furthest forward (v19: power falls with the angle
+    // from the body, nothing behind); away from our goal at least.
+    const SelfObject& self = world().self();
+    const TackleModel tm(game().server_param, selfPlayerType(world()));
+    const Vector2D rel = TackleModel::relativeBall(self.pos, AngleDeg(self.body), ball.pos);
+    double best_dir = 0.0, best_score = -1e9;
+    for (int d = -180; d < 180; d += 10) {
+        const Vector2D v = ball.vel + tm.accel(d, AngleDeg(self.body), rel);
+        const Vector2D to = ball.pos + v * 8.0;  // roughly where it stops
+        double score = v.x + 0.3 * v.r();
+        if (std::fabs(to.y) > ServerParam::PITCH_HALF_WIDTH) score -= 1.0;  // out: their throw
+        if (to.x < -ServerParam::PITCH_HALF_LENGTH + 5.0 && std::fabs(to.y) < 10.0) score -= 5.0;
+        if (score > best_score) {
+            best_score = score;
+            best_dir = d;
+        }
+    }
+    debugLog().text(DebugLog::kAction, "tackle p=" + std::to_string(prob) + " dir " +
+                                           std::to_string(best_dir));
+    commands.setBody(command::tackle(best_dir, std::nullopt));
+    return true;
+}
+
+Vector2D SamplePlayer::defensivePosition(const Vector2D& home) const {
+    // The back line stays goal-side of every attacker near its lane, so a ball played
+    // behind it finds a defender first; never above the formation's line.
+    const BallObject& ball = world().ball();
+    Vector2D target = home;
+    double line = home.x;
+    for (const PlayerObject* o : world().opponents()) {
+        if (o->goalie || o->pos_count > 10) continue;
+        if (std::fabs(o->pos.y - home.y) > 12.0) continue;
+        line = std::min(line, o->pos.x - 2.0);
+    }
+    target.x = std::max(std::min(line, home.x), -ServerParam::PITCH_HALF_LENGTH + 3.0);
+    // And goal-side of the ball itself.
+    target.x = std::min(target.x, ball.pos.x - 2.0);
+    target.x = std::max(target.x, -ServerParam::PITCH_HALF_LENGTH + 2.0);
+    if (const auto spot = markSpot(world(), target, 6.0)) {
+        target = Vector2D(std::min(spot->x, target.x + 1.0), spot->y);
+    }
+    return target;
+}
+
+bool SamplePlayer::goalieInterceptShot(CommandBuffer& commands) {
+    // A ball on its way into our goal: meet it where we can catch it first.
+    const BallObject& ball = world().ball();
+    if (game().mode != PlayMode::PlayOn || ball.vel.x > -0.5) return false;
+    const double t = (-ServerParam::PITCH_HALF_LENGTH - ball.pos.x) / ball.vel.x;
+    const double y = ball.pos.y + ball.vel.y * t;
+    if (std::fabs(y) > 0.5 * game().server_param.goal_width + 2.0) return false;
+    InterceptOptions o;
+    o.catch_area = true;
+    return Intercept(o).execute(world(), commands);
+}
+
 bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
     if (!ourSetPlay() || !world().ball().known()) return false;
     const PlayMode m = game().mode;
@@ -329,6 +414,7 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
                              ball.pos.x < -ServerParam::PENALTY_AREA_X;
     if (ball.pos_count <= 1 && GoalieCatch().execute(world(), commands)) return;
     if (takeSetPlay(commands)) return;
+    if (in_our_area && goalieInterceptShot(commands)) return;
     if (game().mode == PlayMode::PlayOn && in_our_area && ball.dist_from_self < 8.0) {
         if (playTheBall(commands)) return;
         InterceptOptions o;
@@ -359,43 +445,43 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
         goTo(home, 1.0, positioningPower(home), commands);
         return;
     }
+    if (tackle(commands)) return;
     // Go for the ball when no teammate gets there sooner, to where we would meet it; a pass
-    // announced to us is ours to meet whatever the others' estimate.
+    // announced to us is ours to meet whatever the others' estimate. Close to the ball, a
+    // second man presses too when the ball is theirs.
     const int mine = world().selfInterceptCycle();
     const InterceptResult* mate = world().fastestTeammate();
     const InterceptResult* opp = world().fastestOpponent();
     const auto pass = world().heardPass();
     const bool pass_to_me =
         pass && pass->receiver == game().unum && game().time.cycle - pass->time.cycle <= 20;
-    if ((pass_to_me || !mate || mine <= mate->cycle) && mine < InterceptTable::kHorizon &&
+    const bool their_ball = !Strategy::ourBall(world());
+    const bool fastest = !mate || mine <= mate->cycle;
+    const bool support_press = their_ball && mate && mine <= mate->cycle + 2 && mine <= 4 &&
+                               ball.pos.x < 0.0 && opp && opp->cycle <= 1;
+    if ((pass_to_me || fastest || support_press) && mine < InterceptTable::kHorizon &&
         !restartLock()) {
         if (Intercept().execute(world(), commands)) return;
         const auto* me = world().intercept().fastest([](int id) { return id == -1; });
         goTo(me ? me->point : ball.pos, 0.5, 100.0, commands);
         return;
     }
-    const bool their_ball = !Strategy::ourBall(world());
-    const bool fresh = world().self().stamina > 3500.0;
-    if (their_ball && opp && (fresh || ball.pos.x < -30.0)) {
+    const std::string& role = strategy_.role(game().unum);
+    const bool defender = role == "CB" || role == "SB" || role == "DH";
+    if (their_ball && opp) {
         // Block the dribbler on his way to our goal if we are the one who gets there first.
         const auto plan =
             planBlock(game().server_param, opp->point, opp->cycle,
                       Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0), fieldBlockers(world()));
-        if (plan && plan->unum == game().unum && plan->point.dist(homePosition()) < 20.0) {
+        if (plan && plan->unum == game().unum && plan->point.dist(homePosition()) < 20.0 &&
+            (world().self().stamina > 3000.0 || plan->point.x < -25.0)) {
             debugLog().circle(DebugLog::kBlock, plan->point.x, plan->point.y, 0.5, "blue");
             goTo(plan->point, 0.5, 100.0, commands);
             return;
         }
     }
     Vector2D target = homePosition();
-    if (their_ball && (strategy_.role(game().unum) == "CB" || strategy_.role(game().unum) == "SB" ||
-                       strategy_.role(game().unum) == "DH")) {
-        // Defenders mark the opponent nearest to their place, but never leave the line ahead
-        // of it: a defender pulled upfield is a defender the dribbler has passed.
-        if (const auto spot = markSpot(world(), target, 7.0)) {
-            target = Vector2D(std::min(spot->x, target.x + 2.0), spot->y);
-        }
-    }
+    if (their_ball && defender) target = defensivePosition(target);
     goTo(target, their_ball ? 1.0 : 3.0, positioningPower(target), commands);
 }
 

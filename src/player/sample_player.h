@@ -39,7 +39,12 @@ class SamplePlayer final : public PlayerAgent {
     // Built for our player type on first use (and again if the type changes).
     const KickTable& kickTable();
     void goTo(const Vector2D& target, double tolerance, double power, CommandBuffer& commands);
-    double positioningPower(const Vector2D& target) const;
+    double positioningPower(const Vector2D& target);
+    // Tackle the ball away from an opponent when the success probability is high enough.
+    bool tackle(CommandBuffer& commands);
+    // Defenders: the home position pulled goal-side of the attackers near it.
+    Vector2D defensivePosition(const Vector2D& home) const;
+    bool goalieInterceptShot(CommandBuffer& commands);
     // The say message of this cycle (lib/comm), if we have something worth telling.
     void say(CommandBuffer& commands);
     void turn(double angle, CommandBuffer& commands);
@@ -56,6 +61,7 @@ class SamplePlayer final : public PlayerAgent {
     chain::ChainSearch restart_search_{
         restartGenerators(), chain::FieldEvaluator(), {2, 300, 10.0}};
     static std::vector<std::unique_ptr<chain::Generator>> restartGenerators();
+    bool recovering_ = false;       // stamina policy: jog until the tank refills
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
     int mode_since_ = 0;            // cycle the current play mode began
     PlayMode last_mode_ = PlayMode::BeforeKickOff;
