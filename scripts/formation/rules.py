@@ -39,6 +39,11 @@ LAYOUT = {
 }
 
 
+FORWARDS = (9, 10, 11)
+FORWARD_OUTLET_AHEAD = 12.0  # defending: forwards this far ahead of the ball ...
+FORWARD_OUTLET_MIN_X = -5.0  # ... and never deeper than this
+
+
 def clamp(v, lo, hi):
     return max(lo, min(hi, v))
 
@@ -115,7 +120,11 @@ def block(ball, sh):
     pos = {GOALIE: goalie_position(ball, sh.attacking)}
     for u, (fx, fy) in LAYOUT.items():
         w = sh.width * (1.0 - 0.35 * narrow if u in (9, 10) else 1.0)
-        pos[u] = clamp_field((min(line + fx * depth, cap), sh.shift * by + fy * w))
+        ucap = cap
+        if not sh.attacking and sh.behind_ball == 0.0 and u in FORWARDS:
+            # Defending, the forwards stay up as the outlet for a counter.
+            ucap = max(bx + FORWARD_OUTLET_AHEAD, FORWARD_OUTLET_MIN_X)
+        pos[u] = clamp_field((min(line + fx * depth, ucap), sh.shift * by + fy * w))
     return pos
 
 

@@ -89,15 +89,17 @@ double SamplePlayer::positioningPower(const Vector2D& target) {
     const BallObject& ball = world().ball();
     const bool their_ball = !Strategy::ourBall(world());
     const double behind = self.pos.x - target.x;  // > 0: we are upfield of our place
-    const bool goal_side_needed =
-        their_ball && (ball.pos.x < self.pos.x + 3.0 || ball.pos.x < -25.0) && behind > 1.0;
+    const std::string& role = strategy_.role(game().unum);
+    const bool defender = role == "CB" || role == "SB" || role == "DH";
+    const bool goal_side_needed = their_ball && behind > 3.0 && ball.pos.x < self.pos.x + 3.0 &&
+                                  (defender || ball.pos.x < -20.0);
     if (goal_side_needed) return sp.max_dash_power;
     if (!their_ball && self.pos.x > world().offsideLineX() + 0.5) return sp.max_dash_power;
     const double dist = self.pos.dist(target);
     if (recovering_) return std::max(0.0, inc - 20.0);
     if (dist < 2.0) return std::min(inc, sp.max_dash_power);
     if (!their_ball && ball.pos.x > self.pos.x + 25.0) return std::min(inc * 1.1, sp.max_dash_power);
-    return std::min(inc * (their_ball ? 2.0 : 1.6), sp.max_dash_power);
+    return std::min(inc * (their_ball && defender ? 1.4 : 1.0), sp.max_dash_power);
 }
 
 void SamplePlayer::goTo(const Vector2D& target, double tolerance, double power,
@@ -105,6 +107,9 @@ void SamplePlayer::goTo(const Vector2D& target, double tolerance, double power,
     GoToOptions o;
     o.tolerance = tolerance;
     o.max_power = power;
+    // A back dash costs twice the stamina (the server charges -2 x power): only for a short
+    // step or when it is worth it (sprinting), never for a long jog backward.
+    o.back_dash = power >= game().server_param.max_dash_power || world().self().pos.dist(target) < 5.0;
     if (GoToPoint(target, o).execute(world(), commands)) return;
     // Arrived: face the ball only when the neck alone cannot keep it in view.
     if (world().ball().known()) {
@@ -459,29 +464,41 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
     const bool fastest = !mate || mine <= mate->cycle;
     const bool support_press = their_ball && mate && mine <= mate->cycle + 2 && mine <= 4 &&
                                ball.pos.x < 0.0 && opp && opp->cycle <= 1;
-    if ((pass_to_me || fastest || support_press) && mine < InterceptTable::kHorizon &&
-        !restartLock()) {
+    // We win the race to the ball (or it is no race): intercept.
+    const bool we_win = !opp || mine <= opp->cycle;
+    auto intercept = [&]() {
         if (Intercept().execute(world(), commands)) return;
         const auto* me = world().intercept().fastest([](int id) { return id == -1; });
         goTo(me ? me->point : ball.pos, 0.5, 100.0, commands);
+    };
+    if ((pass_to_me || (fastest && we_win)) && mine < InterceptTable::kHorizon && !restartLock()) {
+        intercept();
         return;
     }
     const std::string& role = strategy_.role(game().unum);
     const bool defender = role == "CB" || role == "SB" || role == "DH";
     if (their_ball && opp) {
-        // Block the dribbler on his way to our goal if we are the one who gets there first.
-        const auto plan =
-            planBlock(game().server_param, opp->point, opp->cycle,
-                      Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0), fieldBlockers(world()));
-        if (plan && plan->unum == game().unum && plan->point.dist(homePosition()) < 20.0 &&
-            (world().self().stamina > 3000.0 || plan->point.x < -25.0)) {
+        // They will have the ball: whoever of us first gets onto the dribbler's way to our
+        // goal stands there (he must go round, or into a tackle); chasing him from behind
+        // loses the race every time he kicks the ball on.
+        const auto plan = planBlock(game().server_param, opp->point, opp->cycle,
+                                    Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0),
+                                    fieldBlockers(world()), 40, 0.85);
+        if (plan && plan->unum == game().unum &&
+            (plan->point.dist(homePosition()) < 25.0 || plan->point.x < 0.0)) {
             debugLog().circle(DebugLog::kBlock, plan->point.x, plan->point.y, 0.5, "blue");
             goTo(plan->point, 0.5, 100.0, commands);
             return;
         }
     }
+    if ((fastest || support_press) && mine < InterceptTable::kHorizon && !restartLock()) {
+        intercept();
+        return;
+    }
     Vector2D target = homePosition();
     if (their_ball && defender) target = defensivePosition(target);
+    // Never wait in an offside position: a pass to us there is a free kick for them.
+    if (!their_ball) target.x = std::min(target.x, std::max(world().offsideLineX() - 0.8, ball.pos.x));
     goTo(target, their_ball ? 1.0 : 3.0, positioningPower(target), commands);
 }
 

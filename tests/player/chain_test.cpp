@@ -14,9 +14,9 @@ struct Fixture {
     ServerParam sp;
     PlayerType type = PlayerType::makeDefault(sp);
     Context ctx{sp};
-    Player mate(int unum, double x, double y) { return {unum, {x, y}, &type, false, 0}; }
+    Player mate(int unum, double x, double y) { return {unum, {x, y}, &type, false, 0, std::nullopt, {}}; }
     Player opp(int unum, double x, double y, bool goalie = false) {
-        return {unum, {x, y}, &type, goalie, 0};
+        return {unum, {x, y}, &type, goalie, 0, std::nullopt, {}};
     }
     State holding(double x, double y) {
         State s;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include <string>
 #include <vector>
 
@@ -17,6 +19,8 @@ struct Player {
     const PlayerType* type = nullptr;
     bool goalie = false;
     int pos_count = 0;  // staleness of the position, cycles
+    std::optional<double> body;  // body direction (degrees), when recently seen
+    Vector2D vel{0.0, 0.0};
 };
 
 // A predicted state: who holds the ball where, after how many cycles, and where everyone is.
@@ -24,6 +28,9 @@ struct State {
     Vector2D ball;
     int holder = 0;  // our uniform number holding (or about to control) the ball; 0 = nobody
     int time = 0;    // cycles from now
+    // Their offside line (x of their second-last player or the ball) when the plan starts: a
+    // pass to a teammate beyond it, and ahead of the ball, is an offside.
+    double offside_x = ServerParam::PITCH_HALF_LENGTH;
     std::vector<Player> ours;
     std::vector<Player> theirs;
 

@@ -13,7 +13,7 @@ namespace {
 constexpr int kNever = 1000;
 constexpr double kMaxKickSpeed = 2.7;     // one strong kick, a little under ball_speed_max
 constexpr double kMaxArrivalSpeed = 1.8;  // faster than this is hard to control
-constexpr double kDribbleSpeed = 0.7;     // m per cycle with the ball (the Cyrus2D figure)
+constexpr double kDribbleSpeed = 0.8;     // m per cycle with the ball, kick and dashes
 
 bool inField(const Vector2D& p, double margin = 1.0) {
     return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH - margin &&
@@ -75,6 +75,29 @@ int Context::reachCycles(const Player& p, const Vector2D& target) const {
     return dashes + (dist > 1.0 ? 1 : 0);  // most of the time one turn first
 }
 
+int Context::receiverCycles(const Player& p, const Vector2D& target) const {
+    const PlayerType* type = p.type;
+    if (!type) return kNever;
+    static thread_local std::map<const PlayerType*, DashDistanceTable> tables;
+    auto it = tables.find(type);
+    if (it == tables.end()) it = tables.emplace(type, type->dashDistanceTable(sp_)).first;
+    const Vector2D next = p.pos + p.vel;
+    const double dist = next.dist(target) - type->kickableArea(sp_) * 0.7;
+    if (dist <= 0.0) return 1;
+    int turns = dist > 1.0 ? 1 : 0;
+    if (p.body) {
+        const double angle =
+            std::fabs(((target - next).th() - AngleDeg(*p.body)).degree());
+        const double speed = p.vel.r();
+        const double first = type->effectiveTurn(sp_.maxmoment, speed);
+        const double second = type->effectiveTurn(sp_.maxmoment, speed * type->player_decay);
+        turns = angle <= 15.0 ? 0 : angle <= first ? 1 : angle <= first + second ? 2 : 3;
+    }
+    const int dashes = it->second.cyclesToCover(dist);
+    if (dashes == DashDistanceTable::kNever) return kNever;
+    return 1 + turns + dashes;
+}
+
 int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D& to,
                            double first_speed, int steps) const {
     const Vector2D dir = (to - from).r() > 1e-9 ? (to - from) / (to - from).r() : Vector2D(1, 0);
@@ -103,6 +126,7 @@ void PassGenerator::generate(const State& s, const Context& ctx,
     const BallModel& ball = ctx.ball();
     for (const Player& r : s.ours) {
         if (r.unum == s.holder || r.pos_count > 5) continue;
+        if (r.pos.x > s.offside_x && r.pos.x > s.ball.x) continue;  // offside
         struct Point {
             Vector2D pos;
             Kind kind;
@@ -119,7 +143,7 @@ void PassGenerator::generate(const State& s, const Context& ctx,
             if (!inField(pt.pos, 2.0)) continue;
             const double dist = s.ball.dist(pt.pos);
             if (dist < 3.0 || dist > 40.0) continue;
-            const int receiver = ctx.reachCycles(r, pt.pos);
+            const int receiver = ctx.receiverCycles(r, pt.pos);
             // The fastest pass first: no sooner than the kick allows or the receiver arrives.
             const int fastest = ball.cyclesToTravel(kMaxKickSpeed, dist);
             if (fastest == BallModel::kNever) continue;
@@ -136,6 +160,7 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 c.result.ball = pt.pos;
                 c.result.holder = r.unum;
                 c.result.time = s.time + n + 1;
+                c.result.offside_x = std::max(s.offside_x, pt.pos.x);
                 for (Player& p : c.result.ours) {
                     if (p.unum == r.unum) p.pos = pt.pos;
                 }
@@ -152,19 +177,25 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
     const Player* me = s.teammate(s.holder);
     if (!me) return;
     for (double ang = -120.0; ang <= 120.0; ang += 30.0) {
-        for (double len : {3.0, 6.0}) {
+        // Facing away the dribble turns first (the skill keeps the ball meanwhile).
+        const int turn = me->body && std::fabs((AngleDeg(ang) - AngleDeg(*me->body)).degree()) >
+                                         12.0
+                             ? 1
+                             : 0;
+        for (double len : {3.0, 6.0, 10.0}) {
             const Vector2D target = s.ball + Vector2D::polar2vector(len, AngleDeg(ang));
             if (!inField(target, 1.5)) continue;
-            const int n = static_cast<int>(std::ceil(len / kDribbleSpeed));
-            // The ball stays near the dribbler: opponents must not reach any point on the way
-            // before him (a cycle of slack for the kicks).
+            const int n = turn + static_cast<int>(std::ceil(len / kDribbleSpeed));
+            // The ball stays near the dribbler: an opponent who gets to a point of the way no
+            // later than the dribbler takes it (the ball runs a little ahead of him).
             bool safe = true;
             int margin = kNever;
             for (int k = 1; k <= n && safe; ++k) {
-                const Vector2D b = s.ball + Vector2D::polar2vector(len * k / n, AngleDeg(ang));
+                const double along = std::min(len, kDribbleSpeed * std::max(0, k - turn) + 1.0);
+                const Vector2D b = s.ball + Vector2D::polar2vector(along, AngleDeg(ang));
                 for (const Player& o : s.theirs) {
                     const int reach = ctx.reachCycles(o, b) - std::min(o.pos_count, 3);
-                    if (reach <= k + 1) {
+                    if (reach <= k) {
                         safe = false;
                         break;
                     }
@@ -178,7 +209,11 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
             c.result.ball = target;
             c.result.time = s.time + n;
             for (Player& p : c.result.ours) {
-                if (p.unum == s.holder) p.pos = target;
+                if (p.unum == s.holder) {
+                    p.pos = target;
+                    p.body = ang;
+                    p.vel = Vector2D(0.0, 0.0);
+                }
             }
             c.result.theirs = advanceOpponents(s.theirs, target, n);
             out.push_back(std::move(c));

@@ -23,6 +23,10 @@ class Context {
     // Cycles for `p` to get within his kickable area of `target` (dash table, one turn when
     // far); staleness credited to opponents by the caller.
     int reachCycles(const Player& p, const Vector2D& target) const;
+    // Cycles for a teammate to be at `target` ready to receive: a cycle to react (he learns of
+    // the pass when he sees the kick or hears it), the turns his body direction and speed need
+    // (inertia), then the dashes.
+    int receiverCycles(const Player& p, const Vector2D& target) const;
     // The first cycle at which some opponent can reach the ball travelling from `from` with
     // `first_speed` toward `to` (checked at every cycle up to `steps`), or a large number.
     // `margin_dist` extends opponents' reach (uncertainty of their positions).

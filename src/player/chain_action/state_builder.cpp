@@ -11,14 +11,20 @@ State rootState(const WorldModel& wm, int max_pos_count) {
     State s;
     s.ball = wm.ball().pos;
     s.holder = wm.self().unum;
-    s.ours.push_back({wm.self().unum, wm.self().pos, typeOf(wm.self().type), wm.self().goalie, 0});
+    s.offside_x = wm.offsideLineX();
+    s.ours.push_back({wm.self().unum, wm.self().pos, typeOf(wm.self().type), wm.self().goalie, 0,
+                      wm.self().body, wm.self().vel});
     for (const PlayerObject* p : wm.teammates()) {
         if (p->unum == 0 || p->pos_count > max_pos_count) continue;
-        s.ours.push_back({p->unum, p->pos, typeOf(p->type), p->goalie, p->pos_count});
+        Player mate{p->unum, p->pos, typeOf(p->type), p->goalie, p->pos_count, std::nullopt, {}};
+        if (p->body && p->body_count <= 3) mate.body = *p->body;
+        if (p->vel_count <= 3) mate.vel = p->vel;
+        s.ours.push_back(mate);
     }
     for (const PlayerObject* p : wm.opponents()) {
         if (p->pos_count > max_pos_count) continue;
-        s.theirs.push_back({p->unum, p->pos, typeOf(p->type), p->goalie, p->pos_count});
+        s.theirs.push_back(
+            {p->unum, p->pos, typeOf(p->type), p->goalie, p->pos_count, std::nullopt, {}});
     }
     return s;
 }
