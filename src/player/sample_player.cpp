@@ -91,7 +91,7 @@ double SamplePlayer::positioningPower(const Vector2D& target) {
     const double behind = self.pos.x - target.x;  // > 0: we are upfield of our place
     const std::string& role = strategy_.role(game().unum);
     const bool defender = role == "CB" || role == "SB" || role == "DH";
-    const bool goal_side_needed = their_ball && behind > 3.0 && ball.pos.x < self.pos.x + 3.0 &&
+    const bool goal_side_needed = their_ball && behind > 1.5 && ball.pos.x < self.pos.x + 3.0 &&
                                   (defender || ball.pos.x < -20.0);
     if (goal_side_needed) return sp.max_dash_power;
     if (!their_ball && self.pos.x > world().offsideLineX() + 0.5) return sp.max_dash_power;
@@ -210,6 +210,16 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     if (!world().selfKickable() || world().ball().pos_count > 2) return false;
     if (restartLock()) return false;
     const bool set_play = game().mode != PlayMode::PlayOn;
+    // A kick sequence under way (a pass that needs two or three kicks) is finished as planned:
+    // planning again between the kicks would pull the ball toward another target each time.
+    if (committed_ && committed_->cycle + 1 == game().time.cycle && committed_->kicks_left > 0) {
+        const chain::Action a = committed_->action;
+        committed_->cycle = game().time.cycle;
+        --committed_->kicks_left;
+        debugLog().text(DebugLog::kActionChain, "continue " + chain::kindName(a.kind));
+        if (execute(a, commands)) return true;
+    }
+    committed_.reset();
     const chain::Context ctx(game().server_param);
     const chain::State root = chain::rootState(world());
     const auto result = (set_play ? restart_search_ : search_).search(root, ctx);
@@ -232,6 +242,11 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
             }
         } else if (execute(first, commands)) {
             if (set_play) set_play_kick_cycle_ = game().time.cycle;
+            const bool kick = first.kind == chain::Kind::Pass ||
+                              first.kind == chain::Kind::LeadPass ||
+                              first.kind == chain::Kind::ThroughPass ||
+                              first.kind == chain::Kind::Shoot;
+            if (kick && !set_play) committed_ = Commitment{first, game().time.cycle, 2};
             if (first.to != 0 && first.to != game().unum) {
                 announced_pass_ = comm::PassItem{first.to, first.target};
             }
@@ -471,7 +486,10 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
         const auto* me = world().intercept().fastest([](int id) { return id == -1; });
         goTo(me ? me->point : ball.pos, 0.5, 100.0, commands);
     };
-    if ((pass_to_me || (fastest && we_win)) && mine < InterceptTable::kHorizon && !restartLock()) {
+    // Close to the ball everyone goes; further away the fastest of us, unless they get there
+    // clearly first (then the blocker below stands in the way instead).
+    const bool go = pass_to_me || mine <= 3 || (fastest && (we_win || mine < opp->cycle + 3));
+    if (go && mine < InterceptTable::kHorizon && !restartLock()) {
         intercept();
         return;
     }

@@ -61,6 +61,13 @@ class SamplePlayer final : public PlayerAgent {
     chain::ChainSearch restart_search_{
         restartGenerators(), chain::FieldEvaluator(), {2, 300, 10.0}};
     static std::vector<std::unique_ptr<chain::Generator>> restartGenerators();
+    // The kick sequence being played (the chain's first action), continued next cycle.
+    struct Commitment {
+        chain::Action action;
+        int cycle = 0;       // when the last kick of it was sent
+        int kicks_left = 0;  // kicks it may still take
+    };
+    std::optional<Commitment> committed_;
     bool recovering_ = false;       // stamina policy: jog until the tank refills
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
     int mode_since_ = 0;            // cycle the current play mode began

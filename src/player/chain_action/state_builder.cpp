@@ -8,6 +8,14 @@ State rootState(const WorldModel& wm, int max_pos_count) {
         const PlayerType* t = g.player_types.get(id < 0 ? 0 : id);
         return t ? t : g.player_types.get(0);
     };
+    // The opponents' types are unknown to a player (only the coach can infer them): plan
+    // against the quickest of the session's types, since their coach picks the quick ones.
+    const PlayerType* quick = typeOf(0);
+    for (int id = 0; id < g.player_types.size(); ++id) {
+        const PlayerType* t = g.player_types.get(id);
+        if (t && t->realSpeedMax(g.server_param) > quick->realSpeedMax(g.server_param)) quick = t;
+    }
+    auto opponentType = [&](int id) { return id >= 0 ? typeOf(id) : quick; };
     State s;
     s.ball = wm.ball().pos;
     s.holder = wm.self().unum;
@@ -24,7 +32,7 @@ State rootState(const WorldModel& wm, int max_pos_count) {
     for (const PlayerObject* p : wm.opponents()) {
         if (p->pos_count > max_pos_count) continue;
         s.theirs.push_back(
-            {p->unum, p->pos, typeOf(p->type), p->goalie, p->pos_count, std::nullopt, {}});
+            {p->unum, p->pos, opponentType(p->type), p->goalie, p->pos_count, std::nullopt, {}});
     }
     return s;
 }
