@@ -94,7 +94,8 @@ ParsedOptions<Config> parseWith(int argc, const char* const* argv, po::options_d
 }  // namespace
 
 ParsedOptions<PlayerConfig> parsePlayerOptions(int argc, const char* const* argv, std::ostream& out,
-                                               std::ostream& err) {
+                                               std::ostream& err,
+                                               const po::options_description* team) {
     PlayerConfig c;
     po::options_description desc("sample_player options");
     addCommon(desc, c);
@@ -113,6 +114,7 @@ ParsedOptions<PlayerConfig> parsePlayerOptions(int argc, const char* const* argv
         ("think-log", po::bool_switch(&c.think_log),
          "write per-cycle think time (thread CPU ms) to <log-dir>/<team>-<unum>-think.csv");
     // clang-format on
+    if (team) desc.add(*team);
     auto parsed = parseWith(argc, argv, desc, c, out, err, "sample_player");
     if (parsed.config) {
         const PlayerConfig& p = *parsed.config;

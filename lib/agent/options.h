@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/program_options/options_description.hpp>
+
 namespace ss2d {
 
 // Options shared by the player and the coach.
@@ -46,8 +48,11 @@ struct ParsedOptions {
     int exit_code = 0;
 };
 
-ParsedOptions<PlayerConfig> parsePlayerOptions(int argc, const char* const* argv, std::ostream& out,
-                                               std::ostream& err);
+// `team`: the team's own options (src/), parsed with the library's and listed in --help;
+// their values land where the team's descriptions point.
+ParsedOptions<PlayerConfig> parsePlayerOptions(
+    int argc, const char* const* argv, std::ostream& out, std::ostream& err,
+    const boost::program_options::options_description* team = nullptr);
 ParsedOptions<CoachConfig> parseCoachOptions(int argc, const char* const* argv, std::ostream& out,
                                              std::ostream& err);
 

@@ -6,6 +6,7 @@
 #include "agent/options.h"
 #include "sample_player.h"
 #include "strategy.h"
+#include "team_options.h"
 
 namespace {
 
@@ -26,8 +27,15 @@ std::string findFormationDir(const std::string& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    auto parsed = ss2d::parsePlayerOptions(argc, argv, std::cout, std::cerr);
+    ss2d::TeamOptions team;
+    const auto team_desc = team.describe();
+    auto parsed = ss2d::parsePlayerOptions(argc, argv, std::cout, std::cerr, &team_desc);
     if (!parsed.config) return parsed.exit_code;
+    std::string option_error;
+    if (!team.validate(&option_error)) {
+        std::cerr << "sample_player: " << option_error << "\nTry 'sample_player --help'.\n";
+        return 2;
+    }
     ss2d::Strategy strategy;
     std::string error;
     const std::string dir = findFormationDir(parsed.config->formation_dir);
@@ -35,6 +43,6 @@ int main(int argc, char** argv) {
         std::cerr << "sample_player: cannot load the formations: " << error << '\n';
         return 1;
     }
-    ss2d::SamplePlayer player(*parsed.config, std::move(strategy));
+    ss2d::SamplePlayer player(*parsed.config, std::move(strategy), team.makeSearch());
     return player.run();
 }

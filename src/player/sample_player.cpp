@@ -175,8 +175,12 @@ bool SamplePlayer::kickTowardGoal(CommandBuffer& commands) {
     return ClearBall().execute(world(), commands);
 }
 
-bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands) {
+bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands, int max_kicks) {
     const bool set_play = game().mode != PlayMode::PlayOn;
+    // An opponent about to reach the ball leaves time for one kick only.
+    for (const PlayerObject* o : world().opponents()) {
+        if (o->pos_count <= 3 && o->dist_from_ball < 3.0) max_kicks = 1;
+    }
     switch (a.kind) {
         case chain::Kind::Pass:
         case chain::Kind::LeadPass:
@@ -186,7 +190,7 @@ bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands) {
             kick.table = &kickTable();
             kick.target = a.target;
             kick.speed = a.kind == chain::Kind::Shoot ? 3.0 : a.first_speed;
-            kick.max_kicks = set_play ? 1 : (a.kind == chain::Kind::Shoot ? 2 : 3);
+            kick.max_kicks = set_play ? 1 : std::min(max_kicks, a.kind == chain::Kind::Shoot ? 2 : 3);
             return kick.execute(world(), commands);
         }
         case chain::Kind::Dribble: {
@@ -215,9 +219,9 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     if (committed_ && committed_->cycle + 1 == game().time.cycle && committed_->kicks_left > 0) {
         const chain::Action a = committed_->action;
         committed_->cycle = game().time.cycle;
-        --committed_->kicks_left;
+        const int allowed = committed_->kicks_left--;
         debugLog().text(DebugLog::kActionChain, "continue " + chain::kindName(a.kind));
-        if (execute(a, commands)) return true;
+        if (execute(a, commands, allowed)) return true;
     }
     committed_.reset();
     const chain::Context ctx(game().server_param);
@@ -283,6 +287,7 @@ void SamplePlayer::decide(CommandBuffer& commands) {
         scan(commands);
         return;
     }
+    trackLastTouch();
     if (goalie()) {
         decideGoalie(commands);
     } else {
@@ -291,6 +296,25 @@ void SamplePlayer::decide(CommandBuffer& commands) {
     // After the body command: the neck aims from where the body will be and face.
     lookAtBall(commands);
     say(commands);
+}
+
+void SamplePlayer::trackLastTouch() {
+    // Who played the ball last, as far as we can see: the nearest other player who has it
+    // within reach. While it is within our own reach the answer stands (a back pass stays one
+    // until somebody else plays the ball); a loose ball keeps it too.
+    if (game().mode != PlayMode::PlayOn) {
+        last_touch_ours_ = false;
+        return;
+    }
+    if (world().ball().pos_count > 1 || world().selfKickable()) return;
+    double best = 1e9;
+    for (const PlayerObject& p : world().players()) {
+        if (p.pos_count > 1 || p.side == Side::Neutral || !world().kickableBy(p)) continue;
+        if (p.dist_from_ball < best) {
+            best = p.dist_from_ball;
+            last_touch_ours_ = p.side == world().self().side;
+        }
+    }
 }
 
 void SamplePlayer::say(CommandBuffer& commands) {
@@ -432,13 +456,16 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     const BallObject& ball = world().ball();
     const bool in_our_area = std::fabs(ball.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH &&
                              ball.pos.x < -ServerParam::PENALTY_AREA_X;
-    if (ball.pos_count <= 1 && GoalieCatch().execute(world(), commands)) return;
+    // Back-pass rule: a ball a teammate kicked to us may not be caught (indirect free kick for
+    // them); it is played with the feet like any field player's ball.
+    const bool back_pass = last_touch_ours_ && game().server_param.back_passes;
+    if (!back_pass && ball.pos_count <= 1 && GoalieCatch().execute(world(), commands)) return;
     if (takeSetPlay(commands)) return;
-    if (in_our_area && goalieInterceptShot(commands)) return;
+    if (!back_pass && in_our_area && goalieInterceptShot(commands)) return;
     if (game().mode == PlayMode::PlayOn && in_our_area && ball.dist_from_self < 8.0) {
         if (playTheBall(commands)) return;
         InterceptOptions o;
-        o.catch_area = true;
+        o.catch_area = !back_pass;
         if (Intercept(o).execute(world(), commands)) return;
         goTo(ball.pos, 0.5, 100.0, commands);
         return;

@@ -17,8 +17,10 @@ namespace ss2d {
 // the view width follows the ball's distance and the play.
 class SamplePlayer final : public PlayerAgent {
   public:
-    SamplePlayer(PlayerConfig config, Strategy strategy)
-        : PlayerAgent(std::move(config)), strategy_(std::move(strategy)) {}
+    SamplePlayer(PlayerConfig config, Strategy strategy, chain::ChainSearch search = {})
+        : PlayerAgent(std::move(config)),
+          strategy_(std::move(strategy)),
+          search_(std::move(search)) {}
 
   protected:
     void decide(CommandBuffer& commands) override;
@@ -31,7 +33,8 @@ class SamplePlayer final : public PlayerAgent {
     bool playTheBall(CommandBuffer& commands);
     // Our restart: the taker walks to the ball, waits for the others, then plays it.
     bool takeSetPlay(CommandBuffer& commands);
-    bool execute(const chain::Action& action, CommandBuffer& commands);
+    // `max_kicks` caps a kick sequence (what is left of one under way).
+    bool execute(const chain::Action& action, CommandBuffer& commands, int max_kicks = 3);
 
     void decideGoalie(CommandBuffer& commands);
     void decideFieldPlayer(CommandBuffer& commands);
@@ -68,7 +71,10 @@ class SamplePlayer final : public PlayerAgent {
         int kicks_left = 0;  // kicks it may still take
     };
     std::optional<Commitment> committed_;
-    bool recovering_ = false;       // stamina policy: jog until the tank refills
+    bool recovering_ = false;
+    // Whether a teammate (not self) played the ball last (the goalie's back-pass rule).
+    bool last_touch_ours_ = false;
+    void trackLastTouch();       // stamina policy: jog until the tank refills
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
     int mode_since_ = 0;            // cycle the current play mode began
     PlayMode last_mode_ = PlayMode::BeforeKickOff;

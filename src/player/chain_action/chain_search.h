@@ -16,7 +16,7 @@ class ChainSearch {
     struct Options {
         int max_depth = 3;
         int max_nodes = 400;   // states evaluated
-        double max_ms = 15.0;  // thread CPU time
+        double max_ms = 3.5;   // thread CPU time (the whole think must stay well inside 5 ms)
     };
     struct Result {
         std::vector<Action> path;  // empty: nothing found

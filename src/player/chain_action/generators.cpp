@@ -273,14 +273,36 @@ void ClearGenerator::generate(const State& s, const Context& ctx,
     }
 }
 
+namespace {
+// The registry: add a generator here to make it selectable by name (--chain-generators).
+std::unique_ptr<Generator> makeGenerator(const std::string& name) {
+    if (name == "pass") return std::make_unique<PassGenerator>();
+    if (name == "dribble") return std::make_unique<DribbleGenerator>();
+    if (name == "shoot") return std::make_unique<ShootGenerator>();
+    if (name == "hold") return std::make_unique<HoldGenerator>();
+    if (name == "clear") return std::make_unique<ClearGenerator>();
+    return nullptr;
+}
+}  // namespace
+
+std::vector<std::string> generatorNames() { return {"pass", "dribble", "shoot", "hold", "clear"}; }
+
+std::optional<std::vector<std::unique_ptr<Generator>>> makeGenerators(
+    const std::vector<std::string>& names, std::string* unknown) {
+    std::vector<std::unique_ptr<Generator>> out;
+    for (const std::string& n : names) {
+        auto g = makeGenerator(n);
+        if (!g) {
+            if (unknown) *unknown = n;
+            return std::nullopt;
+        }
+        out.push_back(std::move(g));
+    }
+    return out;
+}
+
 std::vector<std::unique_ptr<Generator>> defaultGenerators() {
-    std::vector<std::unique_ptr<Generator>> g;
-    g.push_back(std::make_unique<PassGenerator>());
-    g.push_back(std::make_unique<DribbleGenerator>());
-    g.push_back(std::make_unique<ShootGenerator>());
-    g.push_back(std::make_unique<HoldGenerator>());
-    g.push_back(std::make_unique<ClearGenerator>());
-    return g;
+    return std::move(*makeGenerators(generatorNames(), nullptr));
 }
 
 }  // namespace ss2d::chain

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "chain_action/chain_state.h"
@@ -88,5 +90,10 @@ class ClearGenerator final : public Generator {
 };
 
 std::vector<std::unique_ptr<Generator>> defaultGenerators();
+// The names of the registered generators, in the default order ("pass", "dribble", ...).
+std::vector<std::string> generatorNames();
+// Generators by name; nullopt (and the offending name in *unknown) for a name not registered.
+std::optional<std::vector<std::unique_ptr<Generator>>> makeGenerators(
+    const std::vector<std::string>& names, std::string* unknown);
 
 }  // namespace ss2d::chain

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <boost/program_options/options_description.hpp>
+
+#include "chain_action/chain_search.h"
+
+namespace ss2d {
+
+// The team's own command-line options (added to the library's by main.cpp): the chain-action
+// search's depth, budget and generators.
+struct TeamOptions {
+    chain::ChainSearch::Options chain;
+    std::vector<std::string> generators = chain::generatorNames();
+
+    // Descriptions bound to this object's fields (it must outlive the parse).
+    boost::program_options::options_description describe();
+    // After the parse: false with a message for a value out of range or an unknown generator.
+    bool validate(std::string* error) const;
+    chain::ChainSearch makeSearch() const;
+};
+
+}  // namespace ss2d
