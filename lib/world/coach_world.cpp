@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "comm/say_codec.h"
 #include "geom/angle_deg.h"
 #include "protocol/overloaded.h"
 
@@ -84,6 +85,17 @@ void CoachWorld::handle(const CoachMessage& message) {
                    [&](const CoachHearMessage& m) {
                        if (m.source == CoachHearSource::Referee) {
                            game_.applyReferee(m.event, m.play_mode, m.event_side, m.event_number);
+                       } else if (m.source == CoachHearSource::Player && m.unum >= 1 &&
+                                  m.unum <= 11 && m.team == game_.team_name) {
+                           // Our players' say messages (lib/comm); anything else is noise.
+                           if (const auto items = comm::decode(m.text)) {
+                               for (const comm::Item& item : *items) {
+                                   if (const auto* st = std::get_if<comm::StaminaItem>(&item)) {
+                                       heard_stamina_[static_cast<std::size_t>(m.unum - 1)] =
+                                           HeardStamina{st->fraction, m.time};
+                                   }
+                               }
+                           }
                        }
                    },
                    [&](const auto&) {},

@@ -39,6 +39,16 @@ class CoachWorld {
     const std::optional<Vector2D>& ballPos() const { return ball_pos_; }
     const Vector2D& ballVel() const { return ball_vel_; }
     const std::string& opponentName() const { return their_name_; }
+    // What a teammate last said of his stamina (lib/comm StaminaItem, stamina_max units) and
+    // when we heard it; nullopt if he never did.
+    struct HeardStamina {
+        double fraction = 1.0;
+        int time = 0;
+    };
+    std::optional<HeardStamina> teammateStamina(int unum) const {
+        if (unum < 1 || unum > 11) return std::nullopt;
+        return heard_stamina_[static_cast<std::size_t>(unum - 1)];
+    }
 
   private:
     Vector2D frame(double x, double y) const {
@@ -51,6 +61,7 @@ class CoachWorld {
     std::optional<Vector2D> ball_pos_;
     Vector2D ball_vel_;
     std::string their_name_;
+    std::array<std::optional<HeardStamina>, 11> heard_stamina_{};
 };
 
 }  // namespace ss2d

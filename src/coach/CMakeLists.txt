@@ -1,4 +1,4 @@
-add_library(ss2d_team_coach STATIC sample_coach.cpp)
+add_library(ss2d_team_coach STATIC sample_coach.cpp team_graphic.cpp)
 target_include_directories(ss2d_team_coach PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ss2d_team_coach PUBLIC ss2d_agent)
 

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "protocol/command.h"
+#include "team_graphic.h"
 
 namespace ss2d {
 
@@ -32,8 +33,73 @@ std::array<int, 12> SampleCoach::assignTypes(const PlayerTypes& types, const Ser
     return out;
 }
 
+std::optional<SampleCoach::Substitute> SampleCoach::chooseSubstitute(
+    const CoachWorld& world, const std::array<int, 12>& fresh_since,
+    const std::array<int, 64>& used_for_subs, int now) {
+    const GameState& g = world.game();
+    int tired = 0;
+    double lowest = kTiredFraction;
+    for (int unum = 2; unum <= 11; ++unum) {
+        const auto heard = world.teammateStamina(unum);
+        if (!heard || now - heard->time > kStaminaFreshness) continue;
+        if (heard->time <= fresh_since[static_cast<std::size_t>(unum)]) continue;
+        if (world.teammate(unum).goalie) continue;
+        if (heard->fraction < lowest) {
+            lowest = heard->fraction;
+            tired = unum;
+        }
+    }
+    if (tired == 0) return std::nullopt;
+    auto usedUp = [&](int type) {
+        return type < 0 || type >= static_cast<int>(used_for_subs.size()) ||
+               used_for_subs[static_cast<std::size_t>(type)] >= g.player_param.pt_max;
+    };
+    const int own = world.teammate(tired).type;
+    if (!usedUp(own)) return Substitute{tired, own};
+    // Another type: unused for substitutions, and fewer than pt_max of ours wear it.
+    int best = -1;
+    for (int id = 0; id < g.player_types.size(); ++id) {
+        if (usedUp(id)) continue;
+        int on_field = 0;
+        for (int u = 1; u <= 11; ++u) on_field += world.teammate(u).type == id ? 1 : 0;
+        if (on_field >= g.player_param.pt_max) continue;
+        if (best < 0 || g.player_types.get(id)->realSpeedMax(g.server_param) >
+                            g.player_types.get(best)->realSpeedMax(g.server_param)) {
+            best = id;
+        }
+    }
+    if (best < 0) return std::nullopt;
+    return Substitute{tired, best};
+}
+
 void SampleCoach::decide(std::vector<std::string>& commands) {
     const GameState& g = game();
+    if (!graphic_sent_ && config().use_team_graphic && g.mode == PlayMode::BeforeKickOff) {
+        for (auto& c : teamGraphicCommands()) commands.push_back(std::move(c));
+        graphic_sent_ = true;
+    }
+    // Substitutions: at a stoppage of normal time, one at a time.
+    // half_time is in seconds; the clock counts simulator steps.
+    const int normal_end = g.server_param.half_time * 1000 /
+                           std::max(1, g.server_param.simulator_step) *
+                           g.server_param.nr_normal_halfs;
+    const bool stoppage = g.mode != PlayMode::PlayOn && g.mode != PlayMode::BeforeKickOff &&
+                          g.mode != PlayMode::TimeOver;
+    if (stoppage && g.time.cycle > 0 && g.time.cycle < normal_end &&
+        subs_ < g.player_param.subs_max && g.time.cycle - last_sub_cycle_ > 5) {
+        if (const auto sub = chooseSubstitute(world(), fresh_since_, used_for_subs_,
+                                              g.time.cycle)) {
+            commands.push_back(command::changePlayerType(sub->unum, sub->type));
+            ++subs_;
+            last_sub_cycle_ = g.time.cycle;
+            fresh_since_[static_cast<std::size_t>(sub->unum)] = g.time.cycle;
+            if (sub->type >= 0 && sub->type < static_cast<int>(used_for_subs_.size())) {
+                ++used_for_subs_[static_cast<std::size_t>(sub->type)];
+            }
+            debugLog().text(DebugLog::kTeam, "substitute " + std::to_string(sub->unum) +
+                                                 " type " + std::to_string(sub->type));
+        }
+    }
     if (!types_assigned_ && g.mode == PlayMode::BeforeKickOff && g.player_types.received(1)) {
         const auto plan = assignTypes(g.player_types, g.server_param, g.player_param);
         for (int unum = 2; unum <= 11; ++unum) {

@@ -1,14 +1,17 @@
 #pragma once
 
 #include <array>
+#include <optional>
 
 #include "agent/coach_agent.h"
 
 namespace ss2d {
 
-// The team's online coach. Before kick-off it gives the fastest heterogeneous types to the
-// players who run most (forwards and wide players first), within the server's limit of pt_max
-// players per type; the goalie keeps the default type.
+// The team's online coach. Before kick-off it sends the team graphic and gives the fastest
+// heterogeneous types to the players who run most (forwards and wide players first), within the
+// server's limit of pt_max players per type; the goalie keeps the default type. During the
+// game it substitutes tired players at stoppages (the server allows subs_max, never in
+// play_on): a substitute comes on with a full tank (stamina, recovery and capacity).
 class SampleCoach final : public CoachAgent {
   public:
     explicit SampleCoach(CoachConfig config) : CoachAgent(std::move(config)) {}
@@ -20,11 +23,31 @@ class SampleCoach final : public CoachAgent {
     static std::array<int, 12> assignTypes(const PlayerTypes& types, const ServerParam& sp,
                                            const PlayerParam& pp);
 
+    // A substitution now, as (unum, type): the most tired field player who said he is below
+    // kTiredFraction in the last kStaminaFreshness cycles (and after his last substitution),
+    // given his own type again if that type has not been used for a substitution yet, else
+    // the quickest unused type with room on the field (pt_max); nullopt when none. Pure.
+    struct Substitute {
+        int unum = 0;
+        int type = 0;
+    };
+    static constexpr double kTiredFraction = 0.3;
+    static constexpr int kStaminaFreshness = 100;
+    static std::optional<Substitute> chooseSubstitute(const CoachWorld& world,
+                                                      const std::array<int, 12>& fresh_since,
+                                                      const std::array<int, 64>& used_for_subs,
+                                                      int now);
+
   protected:
     void decide(std::vector<std::string>& commands) override;
 
   private:
     bool types_assigned_ = false;
+    bool graphic_sent_ = false;
+    int subs_ = 0;
+    int last_sub_cycle_ = -1000;
+    std::array<int, 12> fresh_since_{};   // cycle of each unum's last substitution
+    std::array<int, 64> used_for_subs_{};  // substitutions made with each type (ids < 64)
 };
 
 }  // namespace ss2d

@@ -317,6 +317,22 @@ void SamplePlayer::trackLastTouch() {
     }
 }
 
+double SamplePlayer::staminaToReport() const {
+    // With the half's capacity spent the tank never refills: report it empty, whatever is
+    // left in it, so the coach knows this player needs a substitute.
+    const SelfObject& self = world().self();
+    const ServerParam& sp = game().server_param;
+    if (sp.stamina_capacity > 0.0 && self.capacity < 0.05 * sp.stamina_capacity) return 0.0;
+    return self.stamina / sp.stamina_max;
+}
+
+bool SamplePlayer::tiredReportDue() const {
+    // A tired player away from the ball tells the coach (and the team) now and then; staggered
+    // by number so two tired players do not compete for the same cycle.
+    if (staminaToReport() >= 0.3) return false;
+    return (game().time.cycle + 7 * game().unum) % 20 == 0;
+}
+
 void SamplePlayer::say(CommandBuffer& commands) {
     // One message a cycle reaches each teammate, so only the player at the ball speaks: the
     // pass he just played (the receiver learns where to go), else the ball as he sees it.
@@ -329,10 +345,13 @@ void SamplePlayer::say(CommandBuffer& commands) {
         const InterceptResult* mate = world().fastestTeammate();
         const bool at_ball =
             world().selfKickable() || (!mate || world().selfInterceptCycle() <= mate->cycle);
-        if (!at_ball || ball.seen_count > 0 || ball.dist_from_self > 30.0) return;
-        items.push_back(comm::BallItem{ball.pos, ball.vel, 0});
+        if (at_ball && ball.seen_count == 0 && ball.dist_from_self <= 30.0) {
+            items.push_back(comm::BallItem{ball.pos, ball.vel, 0});
+        } else if (!tiredReportDue()) {
+            return;
+        }
     }
-    items.push_back(comm::StaminaItem{world().self().stamina / game().server_param.stamina_max});
+    items.push_back(comm::StaminaItem{staminaToReport()});
     const auto encoded =
         comm::encode(items, static_cast<std::size_t>(game().server_param.say_msg_size));
     if (encoded.text.empty()) return;

@@ -50,6 +50,8 @@ class SamplePlayer final : public PlayerAgent {
     bool goalieInterceptShot(CommandBuffer& commands);
     // The say message of this cycle (lib/comm), if we have something worth telling.
     void say(CommandBuffer& commands);
+    double staminaToReport() const;
+    bool tiredReportDue() const;
     void turn(double angle, CommandBuffer& commands);
     void scan(CommandBuffer& commands);
     void lookAtBall(CommandBuffer& commands);
