@@ -99,6 +99,24 @@ std::optional<PlayMode> playModeFromName(std::string_view name) {
     return std::nullopt;
 }
 
+bool isPenaltyShootoutMode(PlayMode m) {
+    switch (m) {
+        case PlayMode::PenaltySetupLeft:
+        case PlayMode::PenaltySetupRight:
+        case PlayMode::PenaltyReadyLeft:
+        case PlayMode::PenaltyReadyRight:
+        case PlayMode::PenaltyTakenLeft:
+        case PlayMode::PenaltyTakenRight:
+        case PlayMode::PenaltyMissLeft:
+        case PlayMode::PenaltyMissRight:
+        case PlayMode::PenaltyScoreLeft:
+        case PlayMode::PenaltyScoreRight:
+            return true;
+        default:
+            return false;
+    }
+}
+
 Side playModeSide(PlayMode m) {
     const std::string_view n = playModeName(m);
     if (n.size() > 2 && n[n.size() - 2] == '_') return sideFromChar(n.back());

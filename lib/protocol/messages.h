@@ -86,6 +86,8 @@ std::string_view playModeName(PlayMode m);
 std::optional<PlayMode> playModeFromName(std::string_view name);
 // The team a mode favours (the _l/_r suffix); Neutral for modes without one.
 Side playModeSide(PlayMode m);
+// The shoot-out's modes (setup, ready, taken, miss, score of either side).
+bool isPenaltyShootoutMode(PlayMode m);
 
 enum class ViewQuality { High, Low };
 enum class ViewWidth { Narrow, Normal, Wide };

@@ -13,6 +13,7 @@ void GameState::advanceClock(int cycle) {
 void GameState::applyReferee(RefereeEvent event, const std::optional<PlayMode>& play_mode,
                              Side event_side, const std::optional<int>& number) {
     if (play_mode) mode = *play_mode;
+    if (event == RefereeEvent::PenaltyOnfield) penalty_field_side = event_side;
     if (event == RefereeEvent::TimeUp || event == RefereeEvent::TimeUpWithoutATeam ||
         mode == PlayMode::TimeOver) {
         game_over = true;

@@ -22,6 +22,9 @@ struct GameState {
     int our_score = 0;
     int their_score = 0;
     bool game_over = false;
+    // Penalty shoot-out: the end of the field both teams shoot at (penalty_onfield_l/r, server
+    // frame); Neutral until the referee announces it.
+    Side penalty_field_side = Side::Neutral;
     ServerParam server_param;
     PlayerParam player_param;
     PlayerTypes player_types;

@@ -42,7 +42,8 @@ std::optional<SampleCoach::Substitute> SampleCoach::chooseSubstitute(
     for (int unum = 2; unum <= 11; ++unum) {
         const auto heard = world.teammateStamina(unum);
         if (!heard || now - heard->time > kStaminaFreshness) continue;
-        if (heard->time <= fresh_since[static_cast<std::size_t>(unum)]) continue;
+        // Said before his substitution reached him (a say is heard a cycle later).
+        if (heard->time <= fresh_since[static_cast<std::size_t>(unum)] + 2) continue;
         if (world.teammate(unum).goalie) continue;
         if (heard->fraction < lowest) {
             lowest = heard->fraction;
@@ -85,7 +86,9 @@ void SampleCoach::decide(std::vector<std::string>& commands) {
                            g.server_param.nr_normal_halfs;
     const bool stoppage = g.mode != PlayMode::PlayOn && g.mode != PlayMode::BeforeKickOff &&
                           g.mode != PlayMode::TimeOver;
-    if (stoppage && g.time.cycle > 0 && g.time.cycle < normal_end &&
+    // Only late in the game: every half starts with full tanks, and a substitute is worth most
+    // when the others run dry (the stamina capacity of the second half).
+    if (stoppage && g.time.cycle >= normal_end * 7 / 10 && g.time.cycle < normal_end &&
         subs_ < g.player_param.subs_max && g.time.cycle - last_sub_cycle_ > 5) {
         if (const auto sub = chooseSubstitute(world(), fresh_since_, used_for_subs_,
                                               g.time.cycle)) {

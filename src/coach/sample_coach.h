@@ -24,7 +24,7 @@ class SampleCoach final : public CoachAgent {
                                            const PlayerParam& pp);
 
     // A substitution now, as (unum, type): the most tired field player who said he is below
-    // kTiredFraction in the last kStaminaFreshness cycles (and after his last substitution),
+    // kTiredFraction in the last kStaminaFreshness cycles (and since his last substitution),
     // given his own type again if that type has not been used for a substitution yet, else
     // the quickest unused type with room on the field (pt_max); nullopt when none. Pure.
     struct Substitute {

@@ -9,6 +9,7 @@
 #include "comm/say_codec.h"
 #include "defense.h"
 #include "geom/angle_deg.h"
+#include "physics/catch_model.h"
 #include "physics/tackle_model.h"
 #include "protocol/command.h"
 
@@ -273,6 +274,11 @@ void SamplePlayer::decide(CommandBuffer& commands) {
         lookAtBall(commands);
         return;
     }
+    if (isPenaltyShootoutMode(mode)) {
+        playPenalty(commands);
+        lookAtBall(commands);
+        return;
+    }
     if (world().self().pos_count > 10) {
         scan(commands);
         return;
@@ -431,6 +437,99 @@ bool SamplePlayer::goalieInterceptShot(CommandBuffer& commands) {
     InterceptOptions o;
     o.catch_area = true;
     return Intercept(o).execute(world(), commands);
+}
+
+void SamplePlayer::playPenalty(CommandBuffer& commands) {
+    // Shoot-out (the server's PenaltyRef): both teams shoot at the goal of the announced field
+    // side. The taking team's taker stands at the ball and shoots; everybody else waits in the
+    // centre circle; the defending goalie on his line. With pen_coach_moves_players the server
+    // fixes the places at the end of the setup anyway, so being close is enough.
+    const GameState& g = game();
+    const PlayMode m = g.mode;
+    const Side taking = playModeSide(m);
+    const bool setup = m == PlayMode::PenaltySetupLeft || m == PlayMode::PenaltySetupRight;
+    if (setup && taking == g.side && m != last_penalty_setup_) ++our_penalties_;
+    last_penalty_setup_ = setup ? m : PlayMode::PlayOn;
+    const Side field = g.penalty_field_side == Side::Neutral ? g.side : g.penalty_field_side;
+    // The goal's x in our team frame: the field side's end.
+    const double gx = (field == g.side ? -1.0 : 1.0) * ServerParam::PITCH_HALF_LENGTH;
+    const Vector2D goal(gx, 0.0);
+    const BallObject& ball = world().ball();
+    const bool ours = taking == g.side;
+    if (goalie()) {
+        if (ours) {
+            goTo(Vector2D(gx > 0 ? 51.5 : -51.5, 25.0), 1.0, 60.0, commands);
+            return;
+        }
+        // Their kick: on our line; once it is taken, catch what comes.
+        const CatchModel cm(g.server_param, selfPlayerType(world()));
+        const SelfObject& self = world().self();
+        const bool taken = m == PlayMode::PenaltyTakenLeft || m == PlayMode::PenaltyTakenRight;
+        if (taken && ball.known()) {
+            // A catch outside the penalty area is a foul (a goal for them): there the ball
+            // is kicked away instead, which the rules allow the goalie.
+            const bool in_area =
+                std::fabs(ball.pos.x - gx) < ServerParam::PENALTY_AREA_LENGTH &&
+                std::fabs(ball.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH;
+            const double dir = cm.dirToward(self.pos, AngleDeg(self.body), ball.pos);
+            if (in_area && self.catch_ban == 0 &&
+                cm.probability(self.pos, AngleDeg(self.body), dir, ball.pos) >= 0.8) {
+                commands.setBody(command::catchBall(dir));
+                return;
+            }
+            if (world().selfKickable()) {
+                SmartKick away;
+                away.table = &kickTable();
+                away.target = Vector2D(gx > 0 ? gx - 40.0 : gx + 40.0, ball.pos.y > 0 ? 30 : -30);
+                away.speed = 3.0;
+                if (away.execute(world(), commands)) return;
+            }
+            if (Intercept().execute(world(), commands)) return;
+        }
+        const Vector2D line(gx > 0 ? gx - 1.0 : gx + 1.0,
+                            ball.known() ? std::clamp(ball.pos.y * 0.2, -2.0, 2.0) : 0.0);
+        goTo(line, 0.5, 100.0, commands);
+        return;
+    }
+    // Our taker this time: numbers 11, 10, ... 2 in turn (the server refuses a repeat taker).
+    const int taker = 11 - (std::max(1, our_penalties_) - 1) % 10;
+    if (!ours || game().unum != taker) {
+        const double a = (game().unum * 36.0) * M_PI / 180.0;
+        goTo(Vector2D(4.0 * std::cos(a), 4.0 * std::sin(a)), 1.0, 60.0, commands);
+        return;
+    }
+    if (!world().selfKickable()) {
+        GoToOptions o;
+        o.tolerance = 0.5;
+        GoToPoint(ball.pos, o).execute(world(), commands);
+        return;
+    }
+    if (setup) {
+        TurnToPoint{goal, 5.0}.execute(world(), commands);
+        return;
+    }
+    // Ready: shoot for the corner away from their goalie, or take the ball closer first.
+    // The ball starts pen_dist_x from the centre, far out: dribble in, and shoot from close or
+    // as soon as their goalie comes near.
+    double keeper_y = 0.0, keeper_dist = 1e3;
+    for (const PlayerObject* o : world().opponents()) {
+        if (!o->goalie) continue;
+        keeper_y = o->pos.y;
+        keeper_dist = o->dist_from_ball;
+    }
+    const double post = 0.5 * g.server_param.goal_width - 0.8;
+    const Vector2D aim(gx, keeper_y > 0.0 ? -post : post);
+    if (ball.pos.dist(aim) > 17.0 && keeper_dist > 7.0) {
+        Dribble d;
+        d.table = &kickTable();
+        d.target = ball.pos + (aim - ball.pos).setLength(8.0);
+        if (d.execute(world(), commands)) return;
+    }
+    SmartKick shot;
+    shot.table = &kickTable();
+    shot.target = aim;
+    shot.speed = 3.0;
+    if (!shot.execute(world(), commands)) ClearBall().execute(world(), commands);
 }
 
 bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {

@@ -37,6 +37,7 @@ class SamplePlayer final : public PlayerAgent {
     bool execute(const chain::Action& action, CommandBuffer& commands, int max_kicks = 3);
 
     void decideGoalie(CommandBuffer& commands);
+    void playPenalty(CommandBuffer& commands);
     void decideFieldPlayer(CommandBuffer& commands);
     bool kickTowardGoal(CommandBuffer& commands);
     // Built for our player type on first use (and again if the type changes).
@@ -74,6 +75,8 @@ class SamplePlayer final : public PlayerAgent {
     };
     std::optional<Commitment> committed_;
     bool recovering_ = false;
+    int our_penalties_ = 0;  // our kicks of the shoot-out so far (this one included)
+    PlayMode last_penalty_setup_ = PlayMode::PlayOn;
     // Whether a teammate (not self) played the ball last (the goalie's back-pass rule).
     bool last_touch_ours_ = false;
     void trackLastTouch();       // stamina policy: jog until the tank refills
