@@ -49,6 +49,20 @@ TEST(GameState, PlayerTypesReplaceTheDefaultSlot) {
     EXPECT_FALSE(g.player_types.received(2));
 }
 
+TEST(GameState, ThePenaltyFieldSideIsRememberedFromTheReferee) {
+    GameState g;
+    g.side = Side::Right;
+    EXPECT_EQ(g.penalty_field_side, Side::Neutral);
+    g.applyReferee(RefereeEvent::PenaltyOnfield, std::nullopt, Side::Left, std::nullopt);
+    EXPECT_EQ(g.penalty_field_side, Side::Left);
+    g.applyReferee(RefereeEvent::PlayMode, PlayMode::PenaltySetupRight, Side::Neutral,
+                   std::nullopt);
+    EXPECT_TRUE(isPenaltyShootoutMode(g.mode));
+    EXPECT_FALSE(isPenaltyShootoutMode(PlayMode::PlayOn));
+    EXPECT_FALSE(isPenaltyShootoutMode(PlayMode::PenaltyKickLeft));  // a foul's kick, not the shoot-out
+    EXPECT_EQ(g.penalty_field_side, Side::Left);
+}
+
 TEST(CommandBuffer, OneBodyCommandAndAFixedOrder) {
     CommandBuffer c;
     EXPECT_TRUE(c.empty());

@@ -51,3 +51,84 @@ TEST(SampleCoach, PtMaxAllowsATypeTwice) {
 
 }  // namespace
 }  // namespace ss2d
+
+#include "comm/say_codec.h"
+#include "protocol/parser.h"
+#include "team_graphic.h"
+
+namespace ss2d {
+namespace {
+
+// Feeds a coach message through the parser into the world, as the agent does.
+void feed(CoachWorld& w, const std::string& text) {
+    auto r = parseCoachMessage(text);
+    ASSERT_TRUE(r.ok()) << text;
+    w.handle(*r.value);
+}
+
+std::string staminaSay(int time, int unum, double fraction, const std::string& team = "ss2d") {
+    const auto encoded = comm::encode({comm::StaminaItem{fraction}}, 10);
+    return "(hear " + std::to_string(time) + " (p \"" + team + "\" " + std::to_string(unum) +
+           ") \"" + encoded.text + "\")";
+}
+
+struct SubFixture {
+    CoachWorld w;
+    std::array<int, 12> fresh{};
+    std::array<int, 64> used{};
+    SubFixture() { w.game().team_name = "ss2d"; }
+};
+
+TEST(SampleCoach, TheMostTiredPlayerWhoSaidSoIsSubstitutedWithHisOwnType) {
+    SubFixture f;
+    feed(f.w, staminaSay(4500, 7, 0.20));
+    feed(f.w, staminaSay(4501, 9, 0.05));
+    feed(f.w, staminaSay(4502, 4, 0.90));              // fresh: not a candidate
+    feed(f.w, staminaSay(4502, 10, 0.01, "others"));  // not our team
+    const auto sub = SampleCoach::chooseSubstitute(f.w, f.fresh, f.used, 4510);
+    ASSERT_TRUE(sub);
+    EXPECT_EQ(sub->unum, 9);
+    EXPECT_EQ(sub->type, f.w.teammate(9).type);
+}
+
+TEST(SampleCoach, AUsedTypeGivesWayToAnotherAndStaleOrOldNewsIsIgnored) {
+    SubFixture f;
+    feed(f.w, staminaSay(4500, 9, 0.05));
+    f.used[0] = 1;  // his type (the default) was already used for a substitution
+    auto sub = SampleCoach::chooseSubstitute(f.w, f.fresh, f.used, 4510);
+    ASSERT_TRUE(sub);
+    EXPECT_EQ(sub->unum, 9);
+    EXPECT_NE(sub->type, 0);
+    // Heard too long ago.
+    EXPECT_FALSE(SampleCoach::chooseSubstitute(f.w, f.fresh, f.used,
+                                               4500 + SampleCoach::kStaminaFreshness + 1));
+    // Said before his last substitution had reached him.
+    f.fresh[9] = 4499;
+    EXPECT_FALSE(SampleCoach::chooseSubstitute(f.w, f.fresh, f.used, 4510));
+}
+
+TEST(TeamGraphic, SixtyFourTilesOfEightByEightInTheServersForm) {
+    const auto pixels = teamGraphicPixels();
+    ASSERT_EQ(pixels.size(), 32u);
+    bool white = false, orange = false;
+    for (const auto& row : pixels) {
+        ASSERT_EQ(row.size(), 128u);
+        for (char c : row) {
+            ASSERT_NE(std::string(".wko").find(c), std::string::npos);
+            white = white || c == 'w';
+            orange = orange || c == 'o';
+        }
+    }
+    EXPECT_TRUE(white && orange);
+    const auto cmds = teamGraphicCommands();
+    ASSERT_EQ(cmds.size(), 64u);
+    EXPECT_EQ(cmds.front().rfind("(team_graphic (0 0 \"8 8 4 1\"", 0), 0u);
+    EXPECT_EQ(cmds.back().rfind("(team_graphic (15 3 ", 0), 0u);
+    for (const auto& c : cmds) {
+        // Header, four colours and eight rows: 13 quoted strings.
+        EXPECT_EQ(std::count(c.begin(), c.end(), '"'), 26) << c;
+    }
+}
+
+}  // namespace
+}  // namespace ss2d

@@ -122,3 +122,57 @@ TEST(ChainSearch, NearTheGoalItShootsAndTheBudgetIsKept) {
 
 }  // namespace
 }  // namespace ss2d::chain
+
+namespace ss2d::chain {
+namespace {
+
+TEST(Context, AReceiverFacingAwayNeedsTurnsAndAReactionCycle) {
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    const Context ctx(sp);
+    Player facing{9, {0.0, 0.0}, &type, false, 0, 0.0, {}};
+    Player away = facing;
+    away.body = 180.0;
+    const Vector2D target(8.0, 0.0);
+    const int f = ctx.receiverCycles(facing, target);
+    const int a = ctx.receiverCycles(away, target);
+    // Facing the target: a reaction cycle and the dashes, no turn.
+    EXPECT_EQ(f, 1 + type.dashDistanceTable(sp).cyclesToCover(8.0 - type.kickableArea(sp) * 0.7));
+    // Facing away at rest one turn of maxmoment (180) covers it.
+    EXPECT_EQ(a, f + 1);
+    // Already there: the reaction cycle only.
+    EXPECT_EQ(ctx.receiverCycles(facing, {0.3, 0.0}), 1);
+}
+
+TEST(PassGenerator, NoPassToATeammateInAnOffsidePosition) {
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    const Context ctx(sp);
+    State s;
+    s.ball = {0.5, 0.0};
+    s.holder = 7;
+    s.ours.push_back({7, {0.0, 0.0}, &type, false, 0, std::nullopt, {}});
+    s.ours.push_back({9, {15.0, 0.0}, &type, false, 0, std::nullopt, {}});
+    std::vector<Candidate> out;
+    s.offside_x = 20.0;  // onside
+    PassGenerator().generate(s, ctx, out);
+    EXPECT_FALSE(out.empty());
+    out.clear();
+    s.offside_x = 12.0;  // he stands beyond their second-last player
+    PassGenerator().generate(s, ctx, out);
+    EXPECT_TRUE(out.empty());
+}
+
+TEST(Generators, TheRegistryBuildsByNameAndNamesTheUnknownOne) {
+    std::string unknown;
+    auto g = makeGenerators({"pass", "shoot"}, &unknown);
+    ASSERT_TRUE(g);
+    ASSERT_EQ(g->size(), 2u);
+    EXPECT_STREQ((*g)[1]->name(), "shoot");
+    EXPECT_FALSE(makeGenerators({"pass", "lob"}, &unknown));
+    EXPECT_EQ(unknown, "lob");
+    EXPECT_EQ(defaultGenerators().size(), generatorNames().size());
+}
+
+}  // namespace
+}  // namespace ss2d::chain
