@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "physics/ball_model.h"
+
 namespace ss2d {
 
 std::optional<BlockPlan> planBlock(const ServerParam& sp, const Vector2D& start, int start_cycle,
@@ -48,6 +50,59 @@ std::vector<Blocker> fieldBlockers(const WorldModel& wm) {
         out.push_back({p->unum, p->pos, typeOf(p->type)});
     }
     return out;
+}
+
+TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
+                                   const Vector2D& ball_vel,
+                                   const std::function<Vector2D(double)>& accel,
+                                   const std::vector<Vector2D>& teammates,
+                                   const std::vector<Vector2D>& opponents) {
+    const BallModel bm(sp);
+    // Cycles for a player to get within reach of p: a cycle to react, then ~1 m per cycle.
+    auto reach = [](const Vector2D& from, const Vector2D& p) {
+        return 1.0 + std::max(0.0, from.dist(p) - 1.0);
+    };
+    TackleChoice best;
+    double best_score = -1e9;
+    for (int d = -180; d < 180; d += 10) {
+        BallState b{ball, bm.movedVelocity(ball_vel, accel(d))};
+        int ours = -1, theirs = -1;
+        Vector2D end = b.pos;
+        for (int k = 1; k <= kTackleLookahead; ++k) {
+            b = bm.step(b);
+            end = b.pos;
+            const bool out = std::fabs(b.pos.x) > ServerParam::PITCH_HALF_LENGTH ||
+                             std::fabs(b.pos.y) > ServerParam::PITCH_HALF_WIDTH;
+            if (out) break;
+            for (const Vector2D& m : teammates) {
+                if (ours < 0 && reach(m, b.pos) <= k) ours = k;
+            }
+            for (const Vector2D& o : opponents) {
+                if (theirs < 0 && reach(o, b.pos) - 1.0 <= k) theirs = k;  // a cycle of doubt
+            }
+            if (ours >= 0 || theirs >= 0) break;
+        }
+        const bool out = std::fabs(end.x) > ServerParam::PITCH_HALF_LENGTH ||
+                         std::fabs(end.y) > ServerParam::PITCH_HALF_WIDTH;
+        const bool own_goal =
+            end.x < -ServerParam::PITCH_HALF_LENGTH + 1.0 && std::fabs(end.y) < 10.0;
+        double score;
+        if (own_goal) {
+            score = -1e6;
+        } else if (ours >= 0 && (theirs < 0 || ours < theirs)) {
+            score = 1000.0 + end.x;
+        } else if (out) {
+            score = end.x > ServerParam::PITCH_HALF_LENGTH ? 500.0 : 0.0;  // a throw-in for them
+        } else {
+            // Theirs either way: the later and the further from our goal, the better.
+            score = (theirs < 0 ? kTackleLookahead : theirs) * 10.0 + 0.1 * end.x;
+        }
+        if (score > best_score) {
+            best_score = score;
+            best = TackleChoice{static_cast<double>(d), score >= 1000.0 - 100.0, end};
+        }
+    }
+    return best;
 }
 
 std::optional<Vector2D> markSpot(const WorldModel& wm, const Vector2D& home, double radius) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -34,6 +35,23 @@ std::optional<BlockPlan> planBlock(const ServerParam& sp, const Vector2D& start,
 
 // The blockers from the world model: self and recently seen teammates, goalie excluded.
 std::vector<Blocker> fieldBlockers(const WorldModel& wm);
+
+// Where a tackle should send the ball: of the directions every 10 degrees, the one whose ball
+// (moved by the tackle and decaying) a teammate reaches before any opponent, furthest upfield;
+// if none, the one that keeps it from them longest. The tackler himself is frozen
+// (tackle_cycles) and does not count. `accel(dir)` is the tackle's acceleration for a
+// direction relative to the body. Players: positions with a top speed of ~1 m/cycle.
+struct TackleChoice {
+    double dir = 0.0;        // relative to the body, degrees
+    bool to_teammate = false;
+    Vector2D end;            // where the ball is after kTackleLookahead cycles
+};
+constexpr int kTackleLookahead = 20;
+TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
+                                   const Vector2D& ball_vel,
+                                   const std::function<Vector2D(double)>& accel,
+                                   const std::vector<Vector2D>& teammates,
+                                   const std::vector<Vector2D>& opponents);
 
 // Marking: the spot goal-side of the opponent nearest to `home` (within `radius`), or nothing.
 std::optional<Vector2D> markSpot(const WorldModel& wm, const Vector2D& home, double radius = 10.0);

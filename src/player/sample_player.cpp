@@ -180,7 +180,7 @@ bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands, int 
     const bool set_play = game().mode != PlayMode::PlayOn;
     // An opponent about to reach the ball leaves time for one kick only.
     for (const PlayerObject* o : world().opponents()) {
-        if (o->pos_count <= 3 && o->dist_from_ball < 3.0) max_kicks = 1;
+        if (o->pos_count <= 3 && o->dist_from_ball < chain::kOneKickPressDist) max_kicks = 1;
     }
     switch (a.kind) {
         case chain::Kind::Pass:
@@ -190,7 +190,10 @@ bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands, int 
             SmartKick kick;
             kick.table = &kickTable();
             kick.target = a.target;
-            kick.speed = a.kind == chain::Kind::Shoot ? 3.0 : a.first_speed;
+            // A shot gets all the speed the kicks can give; pressed (one kick), what the
+            // planner expected of that one kick.
+            const bool full_shot = a.kind == chain::Kind::Shoot && max_kicks > 1;
+            kick.speed = full_shot ? 3.0 : a.first_speed;
             kick.max_kicks = set_play ? 1 : std::min(max_kicks, a.kind == chain::Kind::Shoot ? 2 : 3);
             return kick.execute(world(), commands);
         }
@@ -383,30 +386,28 @@ bool SamplePlayer::tackle(CommandBuffer& commands) {
     if (!opp_controls && !opp_first) return false;
     const double need = ball.pos.x < -30.0 ? 0.5 : ball.pos.x < 0.0 ? 0.65 : 0.8;
     if (prob < need) return false;
-    // The direction that sends the ball furthest forward (v19: power falls with the angle
-    // from the body, nothing behind); away from our goal at least.
+    // The direction that gives the ball to one of us, or keeps it from them longest.
     const SelfObject& self = world().self();
     const TackleModel tm(game().server_param, selfPlayerType(world()));
     const Vector2D rel = TackleModel::relativeBall(self.pos, AngleDeg(self.body), ball.pos);
-    double best_dir = 0.0, best_score = -1e9;
-    for (int d = -180; d < 180; d += 10) {
-        const Vector2D v = ball.vel + tm.accel(d, AngleDeg(self.body), rel);
-        const Vector2D to = ball.pos + v * 8.0;  // roughly where it stops
-        double score = v.x + 0.3 * v.r();
-        if (std::fabs(to.y) > ServerParam::PITCH_HALF_WIDTH) score -= 1.0;  // out: their throw
-        if (to.x < -ServerParam::PITCH_HALF_LENGTH + 5.0 && std::fabs(to.y) < 10.0) score -= 5.0;
-        if (score > best_score) {
-            best_score = score;
-            best_dir = d;
-        }
+    std::vector<Vector2D> mates, opps;
+    for (const PlayerObject* p : world().teammates()) {
+        if (p->pos_count <= 5) mates.push_back(p->pos);
     }
+    for (const PlayerObject* p : world().opponents()) {
+        if (p->pos_count <= 5) opps.push_back(p->pos);
+    }
+    const TackleChoice choice = chooseTackleDirection(
+        game().server_param, ball.pos, ball.vel,
+        [&](double d) { return tm.accel(d, AngleDeg(self.body), rel); }, mates, opps);
+    const double best_dir = choice.dir;
     debugLog().text(DebugLog::kAction, "tackle p=" + std::to_string(prob) + " dir " +
                                            std::to_string(best_dir));
     commands.setBody(command::tackle(best_dir, std::nullopt));
     return true;
 }
 
-Vector2D SamplePlayer::defensivePosition(const Vector2D& home) const {
+Vector2D SamplePlayer::defensivePosition(const Vector2D& home, bool mark) const {
     // The back line stays goal-side of every attacker near its lane, so a ball played
     // behind it finds a defender first; never above the formation's line.
     const BallObject& ball = world().ball();
@@ -421,6 +422,7 @@ Vector2D SamplePlayer::defensivePosition(const Vector2D& home) const {
     // And goal-side of the ball itself.
     target.x = std::min(target.x, ball.pos.x - 2.0);
     target.x = std::max(target.x, -ServerParam::PITCH_HALF_LENGTH + 2.0);
+    if (!mark) return target;
     if (const auto spot = markSpot(world(), target, 6.0)) {
         target = Vector2D(std::min(spot->x, target.x + 1.0), spot->y);
     }
@@ -635,6 +637,8 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
     // clearly first (then the blocker below stands in the way instead).
     const bool go = pass_to_me || mine <= 3 || (fastest && (we_win || mine < opp->cycle + 3));
     if (go && mine < InterceptTable::kHorizon && !restartLock()) {
+        debugLog().text(DebugLog::kAction, "intercept mine " + std::to_string(mine) + " opp " +
+                                               std::to_string(opp ? opp->cycle : -1));
         intercept();
         return;
     }
@@ -650,19 +654,27 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
         if (plan && plan->unum == game().unum &&
             (plan->point.dist(homePosition()) < 25.0 || plan->point.x < 0.0)) {
             debugLog().circle(DebugLog::kBlock, plan->point.x, plan->point.y, 0.5, "blue");
+            debugLog().text(DebugLog::kAction, "block at cycle " + std::to_string(plan->cycle));
             goTo(plan->point, 0.5, 100.0, commands);
             return;
         }
     }
     if ((fastest || support_press) && mine < InterceptTable::kHorizon && !restartLock()) {
+        debugLog().text(DebugLog::kAction, "chase mine " + std::to_string(mine));
         intercept();
         return;
     }
     Vector2D target = homePosition();
-    if (their_ball && defender) target = defensivePosition(target);
+    // Defenders stay goal-side of the attackers near their lane even while we attack: the
+    // ball lost upfield is otherwise played behind them.
+    if (defender) target = defensivePosition(target, their_ball);
     // Never wait in an offside position: a pass to us there is a free kick for them.
     if (!their_ball) target.x = std::min(target.x, std::max(world().offsideLineX() - 0.8, ball.pos.x));
-    goTo(target, their_ball ? 1.0 : 3.0, positioningPower(target), commands);
+    const double power = positioningPower(target);
+    debugLog().text(DebugLog::kAction, "position " + std::to_string(target.x) + " " +
+                                           std::to_string(target.y) + " power " +
+                                           std::to_string(power));
+    goTo(target, their_ball ? 1.0 : 3.0, power, commands);
 }
 
 }  // namespace ss2d

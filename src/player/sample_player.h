@@ -46,8 +46,9 @@ class SamplePlayer final : public PlayerAgent {
     double positioningPower(const Vector2D& target);
     // Tackle the ball away from an opponent when the success probability is high enough.
     bool tackle(CommandBuffer& commands);
-    // Defenders: the home position pulled goal-side of the attackers near it.
-    Vector2D defensivePosition(const Vector2D& home) const;
+    // Defenders: the home position pulled goal-side of the attackers near it (and, with
+    // `mark`, onto the nearest attacker's goal side).
+    Vector2D defensivePosition(const Vector2D& home, bool mark) const;
     bool goalieInterceptShot(CommandBuffer& commands);
     // The say message of this cycle (lib/comm), if we have something worth telling.
     void say(CommandBuffer& commands);

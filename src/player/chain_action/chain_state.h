@@ -1,10 +1,13 @@
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <optional>
 
 #include <string>
 #include <vector>
 
+#include "geom/angle_deg.h"
 #include "geom/vector2d.h"
 #include "param/player_type.h"
 #include "param/server_param.h"
@@ -31,6 +34,16 @@ struct State {
     // Their offside line (x of their second-last player or the ball) when the plan starts: a
     // pass to a teammate beyond it, and ahead of the ball, is an offside.
     double offside_x = ServerParam::PITCH_HALF_LENGTH;
+    // Set at the root when an opponent is about to reach the ball: there is time for one kick
+    // only, and one kick from where the ball lies reaches at most one_kick_speed[i] toward the
+    // absolute direction i * 10 degrees (-180 + i * 10). Later states have no such limit.
+    bool one_kick = false;
+    std::array<double, 36> one_kick_speed{};
+    double oneKickSpeedToward(const Vector2D& to) const {
+        const double deg = (to - ball).th().degree();
+        const int i = static_cast<int>(std::lround((deg + 180.0) / 10.0)) % 36;
+        return one_kick_speed[static_cast<std::size_t>(i)];
+    }
     std::vector<Player> ours;
     std::vector<Player> theirs;
 

@@ -151,6 +151,7 @@ void PassGenerator::generate(const State& s, const Context& ctx,
             for (int n = first_n; n <= first_n + 6; ++n) {
                 const auto v0 = ball.firstSpeedFor(dist, n);
                 if (!v0 || *v0 > kMaxKickSpeed) continue;
+                if (s.one_kick && *v0 > 0.95 * s.oneKickSpeedToward(pt.pos)) continue;
                 if (*v0 * ball.decayPow(n) > kMaxArrivalSpeed) continue;
                 const int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n);
                 if (opp <= n) break;  // slower passes only get worse
@@ -230,12 +231,16 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
     for (double y = -half; y <= half + 1e-9; y += half / 3.0) {
         const Vector2D target(ServerParam::PITCH_HALF_LENGTH + 0.5, y);
         const double dist = s.ball.dist(target);
-        const int n = ball.cyclesToTravel(kMaxKickSpeed + 0.3, dist);
+        // Pressed, the shot is what one kick gives.
+        const double speed = s.one_kick
+                                 ? std::min(kMaxKickSpeed + 0.3, 0.95 * s.oneKickSpeedToward(target))
+                                 : kMaxKickSpeed + 0.3;
+        const int n = ball.cyclesToTravel(speed, dist);
         if (n == BallModel::kNever) continue;
-        const int opp = ctx.opponentReach(s, s.ball, target, kMaxKickSpeed + 0.3, n);
+        const int opp = ctx.opponentReach(s, s.ball, target, speed, n);
         if (opp <= n) continue;
         Candidate c;
-        c.action = {Kind::Shoot, s.holder, 0, target, kMaxKickSpeed + 0.3, n, opp - n};
+        c.action = {Kind::Shoot, s.holder, 0, target, speed, n, opp - n};
         c.result = s;
         c.result.ball = target;
         c.result.holder = 0;

@@ -1,5 +1,7 @@
 #include "chain_action/state_builder.h"
 
+#include "physics/kick_model.h"
+
 namespace ss2d::chain {
 
 State rootState(const WorldModel& wm, int max_pos_count) {
@@ -20,6 +22,18 @@ State rootState(const WorldModel& wm, int max_pos_count) {
     s.ball = wm.ball().pos;
     s.holder = wm.self().unum;
     s.offside_x = wm.offsideLineX();
+    // Pressed (the execution then allows a single kick): what one kick can do from here.
+    for (const PlayerObject* p : wm.opponents()) {
+        if (p->pos_count <= 3 && p->dist_from_ball < kOneKickPressDist) s.one_kick = true;
+    }
+    if (s.one_kick) {
+        const KickModel km(g.server_param, *typeOf(wm.self().type));
+        const double rate = km.kickRate(wm.self().pos, AngleDeg(wm.self().body), wm.ball().pos);
+        for (int i = 0; i < 36; ++i) {
+            const auto v = km.maxSpeedToward(wm.ball().vel, AngleDeg(-180.0 + 10.0 * i), rate);
+            s.one_kick_speed[static_cast<std::size_t>(i)] = v ? *v : 0.0;
+        }
+    }
     s.ours.push_back({wm.self().unum, wm.self().pos, typeOf(wm.self().type), wm.self().goalie, 0,
                       wm.self().body, wm.self().vel});
     for (const PlayerObject* p : wm.teammates()) {
