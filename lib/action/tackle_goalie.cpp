@@ -40,21 +40,34 @@ bool GoalieCatch::execute(const WorldModel& world, CommandBuffer& commands) cons
     return true;
 }
 
-Vector2D GoalieMove::guardPoint(const Vector2D& ball, double depth) {
+Vector2D GoalieMove::guardPoint(const Vector2D& ball, double depth, double goal_half_width) {
     const Vector2D goal(-ServerParam::PITCH_HALF_LENGTH, 0.0);
     const Vector2D to_ball = ball - goal;
     const double d = to_ball.r();
     if (d < 1e-6) return goal + Vector2D(1.0, 0.0);
     // Closer to the line when the ball is near: the angle to cover is wide anyway.
     const double out = std::min(depth, 0.5 * d);
-    Vector2D p = goal + to_ball * (out / d);
+    // On the bisector of the angle the posts make at the ball (for a wide ball it lies nearer
+    // the near post than the line to the goal centre does), `out` from the goal centre.
+    const Vector2D p1 = goal + Vector2D(0.0, -goal_half_width);
+    const Vector2D p2 = goal + Vector2D(0.0, goal_half_width);
+    Vector2D u = (p1 - ball) / std::max(1e-9, (p1 - ball).r()) +
+                 (p2 - ball) / std::max(1e-9, (p2 - ball).r());
+    if (u.r() < 1e-9) u = goal - ball;
+    u /= u.r();
+    // |ball + t u - goal| = out: the entry point of the ray into that circle.
+    const Vector2D f = ball - goal;
+    const double bq = f.innerProduct(u), cq = f.r2() - out * out;
+    const double disc = bq * bq - cq;
+    Vector2D p = disc >= 0.0 ? ball + u * (-bq - std::sqrt(disc)) : goal + to_ball * (out / d);
     p.x = std::max(p.x, -ServerParam::PITCH_HALF_LENGTH + 0.5);
     return p;
 }
 
 bool GoalieMove::execute(const WorldModel& world, CommandBuffer& commands) const {
     if (!world.ball().known()) return false;
-    const Vector2D target = guardPoint(world.ball().pos, depth);
+    const Vector2D target =
+        guardPoint(world.ball().pos, depth, 0.5 * world.game().server_param.goal_width);
     GoToOptions o;
     o.tolerance = tolerance;
     o.max_power = max_power;

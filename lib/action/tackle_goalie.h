@@ -3,6 +3,7 @@
 
 #include "geom/angle_deg.h"
 #include "geom/vector2d.h"
+#include "param/server_param.h"
 #include "protocol/command_buffer.h"
 #include "world/world_model.h"
 
@@ -28,14 +29,16 @@ struct GoalieCatch {
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
 };
 
-// The goalie stands on the line from the goal centre to the ball, `depth` metres out (less
-// when the ball is near), faces the ball when there, and moves backward when that is faster.
+// The goalie stands on the bisector of the angle the posts make at the ball, `depth` metres
+// from the goal centre (less when the ball is near), faces the ball when there, and moves
+// backward when that is faster.
 struct GoalieMove {
     double depth = 4.0;
     double tolerance = 0.7;
     double max_power = 100.0;
 
-    static Vector2D guardPoint(const Vector2D& ball, double depth);
+    static Vector2D guardPoint(const Vector2D& ball, double depth,
+                               double goal_half_width = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH);
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
 };
 

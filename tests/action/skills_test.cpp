@@ -255,9 +255,18 @@ TEST(Goalie, CatchesInThePenaltyAreaOnlyAndGuardsTheLine) {
     s.ball = {-29.3, 0.0};
     CommandBuffer outside;
     EXPECT_FALSE(GoalieCatch().execute(test::makeWorld(s), outside));
-    const Vector2D g = GoalieMove::guardPoint({-30.0, 10.0}, 4.0);
+    const Vector2D b(-30.0, 10.0);
+    const Vector2D g = GoalieMove::guardPoint(b, 4.0, 7.01);
     EXPECT_NEAR(g.dist({-52.5, 0.0}), 4.0, 1e-9);
-    EXPECT_NEAR(std::atan2(g.y, g.x + 52.5), std::atan2(10.0, 22.5), 1e-9);
+    // On the bisector: the posts are equally far round from the line ball -> goalie.
+    const double to_g = (g - b).th().degree();
+    const double to_near = (Vector2D(-52.5, 7.01) - b).th().degree();
+    const double to_far = (Vector2D(-52.5, -7.01) - b).th().degree();
+    EXPECT_NEAR(std::fabs(to_near - to_g), std::fabs(to_g - to_far), 1e-6);
+    // A ball straight in front: the bisector is the line to the goal centre.
+    const Vector2D c = GoalieMove::guardPoint({-30.0, 0.0}, 4.0, 7.01);
+    EXPECT_NEAR(c.x, -48.5, 1e-9);
+    EXPECT_NEAR(c.y, 0.0, 1e-9);
 }
 
 // ---------------------------------------------------------------- neck, view
