@@ -236,7 +236,8 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
         debugLog().text(DebugLog::kActionChain, "chain " + chain::kindName(first.kind) + " to " +
                                                     std::to_string(first.to) + " value " +
                                                     std::to_string(result.value) + " nodes " +
-                                                    std::to_string(result.nodes) + " ms " +
+                                                    std::to_string(result.nodes) + " work " +
+                                                    std::to_string(result.work) + " ms " +
                                                     std::to_string(result.elapsed_ms));
         debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
                         first.target.x, first.target.y, "red");

@@ -66,7 +66,7 @@ class SamplePlayer final : public PlayerAgent {
     Strategy strategy_;
     chain::ChainSearch search_;
     chain::ChainSearch restart_search_{
-        restartGenerators(), chain::FieldEvaluator(), {2, 300, 10.0}};
+        restartGenerators(), chain::FieldEvaluator(), {2, 300, 40000, 30.0}};
     static std::vector<std::unique_ptr<chain::Generator>> restartGenerators();
     // The kick sequence being played (the chain's first action), continued next cycle.
     struct Commitment {

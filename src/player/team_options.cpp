@@ -33,8 +33,11 @@ po::options_description TeamOptions::describe() {
          "actions in a chain (1..6)")
         ("chain-nodes", po::value(&chain.max_nodes)->default_value(chain.max_nodes),
          "states evaluated per search (1..20000)")
+        ("chain-work", po::value(&chain.max_work)->default_value(chain.max_work),
+         "reach estimates per search, the deterministic budget (100..10000000)")
         ("chain-ms", po::value(&chain.max_ms)->default_value(chain.max_ms),
-         "thread CPU budget of one search, ms (0.1..80)")
+         "thread CPU safety limit of one search, ms (0.1..80); when it stops a search, a "
+         "replay of the game may decide differently")
         ("chain-generators",
          po::value<std::string>()->default_value(joined(generators))
              ->notifier([this](const std::string& v) { generators = split(v); }),
@@ -53,6 +56,9 @@ bool TeamOptions::validate(std::string* error) const {
         return fail("--chain-nodes must be in 1..20000");
     }
     if (!(chain.max_ms >= 0.1 && chain.max_ms <= 80.0)) return fail("--chain-ms must be in 0.1..80");
+    if (chain.max_work < 100 || chain.max_work > 10000000) {
+        return fail("--chain-work must be in 100..10000000");
+    }
     if (generators.empty()) return fail("--chain-generators names none");
     std::string unknown;
     if (!chain::makeGenerators(generators, &unknown)) {

@@ -163,6 +163,33 @@ TEST(PassGenerator, NoPassToATeammateInAnOffsidePosition) {
     EXPECT_TRUE(out.empty());
 }
 
+TEST(ChainSearch, TheWorkBudgetStopsTheSearchAtTheSamePointEveryTime) {
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    State s;
+    s.ball = {0.5, 0.0};
+    s.holder = 7;
+    s.ours.push_back({7, {0.0, 0.0}, &type, false, 0, std::nullopt, {}});
+    for (int i = 0; i < 6; ++i) {
+        s.ours.push_back({8 + i, {5.0 + 4.0 * i, -12.0 + 5.0 * i}, &type, false, 0, std::nullopt, {}});
+        s.theirs.push_back({2 + i, {8.0 + 4.0 * i, 10.0 - 4.0 * i}, &type, false, 0, std::nullopt, {}});
+    }
+    ChainSearch::Options o;
+    o.max_nodes = 100000;
+    o.max_work = 3000;
+    o.max_ms = 80.0;
+    const ChainSearch search(defaultGenerators(), FieldEvaluator(), o);
+    const Context c1(sp), c2(sp);
+    const auto a = search.search(s, c1);
+    const auto b = search.search(s, c2);
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_EQ(a.work, b.work);
+    EXPECT_DOUBLE_EQ(a.value, b.value);
+    // It stopped on the work budget (one expansion may overrun it), not on the nodes.
+    EXPECT_GT(a.work, o.max_work);
+    EXPECT_LT(a.nodes, o.max_nodes);
+}
+
 TEST(Generators, TheRegistryBuildsByNameAndNamesTheUnknownOne) {
     std::string unknown;
     auto g = makeGenerators({"pass", "shoot"}, &unknown);

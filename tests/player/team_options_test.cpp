@@ -35,12 +35,13 @@ TEST(TeamOptions, DefaultsAreValidAndBuildTheDefaultSearch) {
 TEST(TeamOptions, ValuesReachTheSearchOptions) {
     TeamOptions t;
     ASSERT_TRUE(parse(t, {"--chain-depth", "2", "--chain-nodes", "50", "--chain-ms", "1.5",
-                          "--chain-generators", "pass,shoot"}));
+                          "--chain-work", "5000", "--chain-generators", "pass,shoot"}));
     std::string error;
     ASSERT_TRUE(t.validate(&error)) << error;
     EXPECT_EQ(t.chain.max_depth, 2);
     EXPECT_EQ(t.chain.max_nodes, 50);
     EXPECT_DOUBLE_EQ(t.chain.max_ms, 1.5);
+    EXPECT_EQ(t.chain.max_work, 5000);
     EXPECT_EQ(t.generators, (std::vector<std::string>{"pass", "shoot"}));
 }
 

@@ -33,7 +33,9 @@ ChainSearch::Result ChainSearch::search(const State& root, const Context& ctx) c
     std::priority_queue<Node, std::vector<Node>, decltype(cmp)> open(cmp);
     open.push({root, {}, evaluator_.evaluate(root, {}, ctx)});
     std::vector<Candidate> candidates;
+    const long work0 = ctx.work();
     while (!open.empty() && best.nodes < options_.max_nodes) {
+        if (ctx.work() - work0 > options_.max_work) break;
         if (threadMs() - start > options_.max_ms) break;
         Node node = open.top();
         open.pop();
@@ -58,6 +60,7 @@ ChainSearch::Result ChainSearch::search(const State& root, const Context& ctx) c
         }
     }
     best.elapsed_ms = threadMs() - start;
+    best.work = ctx.work() - work0;
     return best;
 }
 

@@ -15,13 +15,18 @@ class ChainSearch {
   public:
     struct Options {
         int max_depth = 3;
-        int max_nodes = 400;   // states evaluated
-        double max_ms = 3.5;   // thread CPU time (the whole think must stay well inside 5 ms)
+        int max_nodes = 400;  // states evaluated
+        // Reach estimates (Context::work), the deterministic budget: ~12k per ms here.
+        long max_work = 40000;
+        // Thread CPU time, a safety net only: a search stopped by it decides differently in
+        // a replay of the same game.
+        double max_ms = 30.0;
     };
     struct Result {
         std::vector<Action> path;  // empty: nothing found
         double value = -1e9;
         int nodes = 0;
+        long work = 0;
         double elapsed_ms = 0.0;
     };
 

@@ -57,6 +57,7 @@ std::string kindName(Kind k) {
 Context::Context(const ServerParam& sp) : sp_(sp), ball_(sp) {}
 
 int Context::reachCycles(const Player& p, const Vector2D& target) const {
+    ++work_;
     static thread_local std::map<const PlayerType*, DashDistanceTable> tables;
     const PlayerType* type = p.type;
     if (!type) return kNever;
@@ -76,6 +77,7 @@ int Context::reachCycles(const Player& p, const Vector2D& target) const {
 }
 
 int Context::receiverCycles(const Player& p, const Vector2D& target) const {
+    ++work_;
     const PlayerType* type = p.type;
     if (!type) return kNever;
     static thread_local std::map<const PlayerType*, DashDistanceTable> tables;

@@ -35,9 +35,15 @@ class Context {
     int opponentReach(const State& s, const Vector2D& from, const Vector2D& to, double first_speed,
                       int steps) const;
 
+    // Reach estimates computed so far: the planner's unit of work. A budget in these units
+    // stops the search at the same point in a live game and in its replay, which a CPU-time
+    // budget cannot.
+    long work() const { return work_; }
+
   private:
     ServerParam sp_;
     BallModel ball_;
+    mutable long work_ = 0;
 };
 
 // An action generator proposes actions for the holder in state `s` and predicts their
