@@ -25,7 +25,9 @@ EffectPrediction predictEffect(const WorldModel& world,
     EffectPrediction out;
     out.self = pm.idle(now);
     Vector2D ball_accel;
-    bool body_done = false;  // the server runs one body command per cycle: the first counts
+    // The server runs one body command per cycle (the first counts), and none while a tackle
+    // still freezes us (tackle_cycles; sense_body's tackle expires).
+    bool body_done = world.self().tackle_expires > 0;
     double neck = now.neck;
     for (const PlayerCommand& c : commands) {
         if (const auto* tn = std::get_if<TurnNeckCommand>(&c)) {

@@ -56,7 +56,7 @@ struct CycleRecord {
 };
 
 struct Results {
-    Stat self_pos, self_vel, body, ball_free, ball_kicked;
+    Stat self_pos, self_vel, body, ball_free, ball_kicked, ball_free_rel;
     int intercepts = 0;
     Stat plan_err, table_err;
     int plan_within1 = 0, table_within1 = 0, plan_exact = 0, table_exact = 0;
@@ -163,7 +163,14 @@ void analyse(const std::string& path, Results& r) {
                     if (wm.toTeamFrame({p.x, p.y}).dist(ball) < 1.3) other_near = true;
                 }
                 if (!other_near && !pending.collided) {
-                    (pending.kicked ? r.ball_kicked : r.ball_free).add(pending.ball.pos.dist(ball));
+                    const double err = pending.ball.pos.dist(ball);
+                    (pending.kicked ? r.ball_kicked : r.ball_free).add(err);
+                    if (!pending.kicked) {
+                        // In units of the server's noise, ball_rand * speed per axis.
+                        const double bound = wm.game().server_param.ball_rand *
+                                             pending.ball.vel.r() / wm.game().server_param.ball_decay;
+                        r.ball_free_rel.add(err / std::max(0.02, bound));
+                    }
                 }
             }
             has_pending = false;
@@ -275,8 +282,13 @@ TEST(ActionFixtures, EffectorAndInterceptAgainstTheRecordings) {
     // Movement noise is player_rand * |u| (<= 0.105 at full speed): the mean stays well below.
     EXPECT_LE(r.self_pos.mean(), 0.04);
     EXPECT_LE(r.body.mean(), 1.0);
-    // A free ball: ball_rand 0.05 * speed.
-    EXPECT_LE(r.ball_free.mean(), 0.05);
+    // A free ball: ball_rand 0.05 * speed, so the error in metres depends on how fast the
+    // recorded game played the ball; against that bound (floored at 0.02 m, the ball
+    // estimate's own error for a slow ball) it does not.
+    std::printf("ball free err / noise bound: mean %.3f (n=%zu)\n", r.ball_free_rel.mean(),
+                r.ball_free_rel.v.size());
+    EXPECT_LE(r.ball_free.mean(), 0.07);
+    EXPECT_LE(r.ball_free_rel.mean(), 1.0);
     ASSERT_GT(r.ball_kicked.v.size(), 50u);
     EXPECT_LE(r.ball_kicked.mean(), 0.15);
 
