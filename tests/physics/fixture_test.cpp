@@ -560,6 +560,8 @@ TEST(PhysicsFixture, Kicks) {
             if (sent == r->f.sent.end()) continue;
             const BodyCommand cmd = parseCommands(sent->second);
             if (cmd.kind != BodyCommand::Kick) continue;
+            // Frozen by his own tackle (tackle_cycles) the server ignores the kick.
+            if (p0.tackling) continue;
             const PlayerType* type = r->f.types.get(p0.type);
             ASSERT_NE(type, nullptr);
             const KickModel k(r->f.sp, *type, r->side);
