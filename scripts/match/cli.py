@@ -95,7 +95,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--team-script", default=os.path.join(REPO, "start.sh"))
     p.add_argument("--team-name", default="ss2d")
     p.add_argument("--opponent-name")
-    p.add_argument("--team-args", default=" ".join(DEFAULT_TEAM_ARGS))
+    p.add_argument("--team-args", default=" ".join(DEFAULT_TEAM_ARGS),
+                   help="our start script's arguments; {host} {port} {coach_port} {team} {dir} "
+                        "(the game's directory) are filled in")
     p.add_argument("--opponent-args", default=" ".join(DEFAULT_TEAM_ARGS))
     p.add_argument("--base-port", type=int, default=16000)
     p.add_argument("--connect-timeout", type=float, default=60.0)

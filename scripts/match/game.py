@@ -97,7 +97,9 @@ def server_argv(spec: GameSpec) -> List[str]:
 
 
 def _team_argv(script: str, template: List[str], spec: GameSpec, name: str) -> List[str]:
-    values = {"host": spec.host, "port": spec.port, "coach_port": spec.port + 2, "team": name}
+    # {dir}: this game's output directory, e.g. for per-game debug or think-time logs.
+    values = {"host": spec.host, "port": spec.port, "coach_port": spec.port + 2, "team": name,
+              "dir": spec.game_dir}
     args = [a.format(**values) for a in template]
     if os.access(script, os.X_OK):
         return [script] + args
