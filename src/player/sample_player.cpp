@@ -540,9 +540,13 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
     const PlayMode m = game().mode;
     // Goal kicks and the free kick after a catch are the goalie's; the rest go to the field
     // player nearest the ball.
+    // A free kick on the edge of our area: players who see the ball a few centimetres apart
+    // could each take it for the other's. If nobody has taken it after kSetPlayHandOver
+    // cycles, it is a field player's whatever the goalie thinks.
+    const bool handed_over = game().time.cycle - mode_since_ > kSetPlayHandOver;
     const bool goalie_restart =
         m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight ||
-        ((m == PlayMode::FreeKickLeft || m == PlayMode::FreeKickRight) &&
+        ((m == PlayMode::FreeKickLeft || m == PlayMode::FreeKickRight) && !handed_over &&
          world().ball().pos.x < -ServerParam::PENALTY_AREA_X &&
          std::fabs(world().ball().pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH);
     bool taker = goalie_restart ? goalie() : !goalie();

@@ -81,6 +81,7 @@ class SamplePlayer final : public PlayerAgent {
     // Whether a teammate (not self) played the ball last (the goalie's back-pass rule).
     bool last_touch_ours_ = false;
     void trackLastTouch();       // stamina policy: jog until the tank refills
+    static constexpr int kSetPlayHandOver = 40;  // see takeSetPlay()
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
     int mode_since_ = 0;            // cycle the current play mode began
     PlayMode last_mode_ = PlayMode::BeforeKickOff;
