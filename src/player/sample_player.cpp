@@ -584,7 +584,12 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     // Back-pass rule: a ball a teammate kicked to us may not be caught (indirect free kick for
     // them); it is played with the feet like any field player's ball.
     const bool back_pass = last_touch_ours_ && game().server_param.back_passes;
-    if (!back_pass && ball.pos_count <= 1 && GoalieCatch().execute(world(), commands)) return;
+    // Nor may the goalie who restarted play touch the ball again, catch included, before
+    // somebody else has (free_kick_fault).
+    if (!back_pass && ball.pos_count <= 1 && !restartLock() &&
+        GoalieCatch().execute(world(), commands)) {
+        return;
+    }
     if (takeSetPlay(commands)) return;
     if (!back_pass && in_our_area && goalieInterceptShot(commands)) return;
     if (game().mode == PlayMode::PlayOn && in_our_area && ball.dist_from_self < 8.0) {
