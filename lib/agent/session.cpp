@@ -44,7 +44,8 @@ bool Session::open(const AgentConfig& config, const std::string& replay_stem, st
         pending_log_path_ = log_dir_ + "/" + config.team_name + "-connecting-" +
                             std::to_string(::getpid()) + ".ocl";
         auto writer = std::make_unique<OfflineLogWriter>();
-        if (!writer->open(pending_log_path_, program_ + " team=" + config.team_name)) {
+        if (!writer->open(pending_log_path_,
+                          program_ + " " + std::string(kOfflineLogTeamKey) + config.team_name)) {
             if (error) *error = "cannot write offline log '" + pending_log_path_ + "'";
             return false;
         }

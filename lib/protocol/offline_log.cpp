@@ -48,6 +48,16 @@ std::optional<OfflineEvent> parseOfflineLine(std::string_view line, std::string*
     return ev;
 }
 
+std::string offlineLogTeam(const std::string& path) {
+    std::ifstream in(path);
+    std::string header;
+    if (!std::getline(in, header)) return {};
+    const auto pos = header.find(kOfflineLogTeamKey);
+    if (pos == std::string::npos) return {};
+    const auto from = pos + kOfflineLogTeamKey.size();
+    return header.substr(from, header.find(' ', from) - from);
+}
+
 std::optional<std::vector<OfflineEvent>> readOfflineLog(const std::string& path,
                                                         std::string* error) {
     std::ifstream in(path, std::ios::binary);

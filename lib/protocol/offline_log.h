@@ -19,6 +19,8 @@
 namespace ss2d {
 
 inline constexpr std::string_view kOfflineLogHeader = "# ss2d offline log v1";
+// The agents name their team in the header's comment as `team=NAME`.
+inline constexpr std::string_view kOfflineLogTeamKey = "team=";
 
 struct OfflineEvent {
     int cycle = 0;
@@ -31,6 +33,9 @@ struct OfflineEvent {
 // after the header are ignored.
 std::optional<std::vector<OfflineEvent>> readOfflineLog(const std::string& path,
                                                         std::string* error);
+
+// The team named in a log's header (`team=NAME`), or "" if the file or the key is missing.
+std::string offlineLogTeam(const std::string& path);
 
 // Parses one event line (no header handling). nullopt on malformed input.
 std::optional<OfflineEvent> parseOfflineLine(std::string_view line, std::string* error);

@@ -84,20 +84,8 @@ std::string bucketName(int b) {
 bool analyse(const std::string& path, Report& r, std::string* error) {
     auto events = readOfflineLog(path, error);
     if (!events) return false;
-    std::string team;
+    const std::string team = offlineLogTeam(path);
     bool goalie = false;
-    {
-        std::FILE* f = std::fopen(path.c_str(), "r");
-        char buf[512] = {0};
-        if (f && std::fgets(buf, sizeof(buf), f)) {
-            const std::string header(buf);
-            const auto pos = header.find("team=");
-            if (pos != std::string::npos) {
-                team = header.substr(pos + 5, header.find_first_of(" \n", pos) - pos - 5);
-            }
-        }
-        if (f) std::fclose(f);
-    }
     for (const auto& e : *events) {
         if (e.kind == 's' && e.text.rfind("(init ", 0) == 0) {
             goalie = e.text.find("(goalie)") != std::string::npos;

@@ -81,20 +81,6 @@ std::vector<std::string> playerLogs() {
     return logs;
 }
 
-std::string teamOf(const std::string& path) {
-    std::FILE* f = std::fopen(path.c_str(), "r");
-    char buf[512] = {0};
-    std::string team;
-    if (f && std::fgets(buf, sizeof(buf), f)) {
-        const std::string header(buf);
-        const auto pos = header.find("team=");
-        if (pos != std::string::npos) {
-            team = header.substr(pos + 5, header.find_first_of(" \n", pos) - pos - 5);
-        }
-    }
-    if (f) std::fclose(f);
-    return team;
-}
 
 void analyse(const std::string& path, Results& r) {
     std::string error;
@@ -108,7 +94,7 @@ void analyse(const std::string& path, Results& r) {
         }
     }
     WorldModel wm;
-    wm.configure(teamOf(path), goalie, true);
+    wm.configure(offlineLogTeam(path), goalie, true);
     bool at_think = false;
     bool has_pending = false;
     EffectPrediction pending;

@@ -3,7 +3,7 @@ ss2d_add_test(agent_test
   LIBS ss2d_agent)
 
 # Replays the recorded sessions through the real binaries.
-ss2d_add_test(replay_fixtures_test SOURCES replay_fixtures_test.cpp LABELS fixtures)
+ss2d_add_test(replay_fixtures_test SOURCES replay_fixtures_test.cpp LIBS ss2d_protocol LABELS fixtures)
 add_dependencies(replay_fixtures_test sample_player sample_coach)
 target_compile_definitions(replay_fixtures_test PRIVATE
   SS2D_FORMATION_DIR="${PROJECT_SOURCE_DIR}/formations-dt")

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "protocol/offline_log.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,15 +25,12 @@ struct Fixture {
 
 // Team and role come from the recording itself: its header and the init it sent.
 Fixture describe(const fs::path& path) {
-    Fixture f{path, {}, false, false};
+    Fixture f{path, ss2d::offlineLogTeam(path.string()), false, false};
     std::ifstream in(path);
     std::string line;
     while (std::getline(in, line)) {
         if (line.rfind("# ", 0) == 0) {
             f.coach = line.find("sample_coach") != std::string::npos;
-            if (auto pos = line.find("team="); pos != std::string::npos) {
-                f.team = line.substr(pos + 5, line.find(' ', pos) - pos - 5);
-            }
             continue;
         }
         if (line.find(" s (init ") != std::string::npos) {

@@ -107,3 +107,18 @@ TEST(OfflineLog, ParseLine) {
     EXPECT_FALSE(parseOfflineLine("12 r", &err).has_value());
     EXPECT_FALSE(parseOfflineLine("12", &err).has_value());
 }
+
+TEST(OfflineLog, TheHeaderNamesTheTeam) {
+    const auto path = tempPath("team");
+    {
+        OfflineLogWriter w;
+        ASSERT_TRUE(w.open(path.string(), "sample_player team=ss2dA"));
+    }
+    EXPECT_EQ(offlineLogTeam(path.string()), "ss2dA");
+    writeFile(path, "# ss2d offline log v1 sample_coach team=B2 extra\n0 w\n");
+    EXPECT_EQ(offlineLogTeam(path.string()), "B2");
+    writeFile(path, "# ss2d offline log v1 no key\n");
+    EXPECT_EQ(offlineLogTeam(path.string()), "");
+    fs::remove(path);
+    EXPECT_EQ(offlineLogTeam(path.string()), "");  // no file
+}
