@@ -86,10 +86,11 @@ TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
                          std::fabs(end.y) > ServerParam::PITCH_HALF_WIDTH;
         const bool own_goal =
             end.x < -ServerParam::PITCH_HALF_LENGTH + 1.0 && std::fabs(end.y) < 10.0;
+        const bool to_mate = !own_goal && ours >= 0 && (theirs < 0 || ours < theirs);
         double score;
         if (own_goal) {
             score = -1e6;
-        } else if (ours >= 0 && (theirs < 0 || ours < theirs)) {
+        } else if (to_mate) {
             score = 1000.0 + end.x;
         } else if (out) {
             score = end.x > ServerParam::PITCH_HALF_LENGTH ? 500.0 : 0.0;  // a throw-in for them
@@ -99,7 +100,7 @@ TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
         }
         if (score > best_score) {
             best_score = score;
-            best = TackleChoice{static_cast<double>(d), score >= 1000.0 - 100.0, end};
+            best = TackleChoice{static_cast<double>(d), to_mate, end};
         }
     }
     return best;

@@ -76,6 +76,11 @@ void SamplePlayer::lookAtBall(CommandBuffer& commands) {
     NeckBallAndPlayers().execute(world(), commands);
 }
 
+bool SamplePlayer::isDefender() const {
+    const std::string& role = strategy_.role(game().unum);
+    return role == "CB" || role == "SB" || role == "DH";
+}
+
 double SamplePlayer::positioningPower(const Vector2D& target) {
     // A player can sustain a dash of about what his recovery gives back each cycle
     // (stamina_inc_max * recovery); the rest of the tank is for the moments that matter. Those
@@ -90,8 +95,7 @@ double SamplePlayer::positioningPower(const Vector2D& target) {
     const BallObject& ball = world().ball();
     const bool their_ball = !Strategy::ourBall(world());
     const double behind = self.pos.x - target.x;  // > 0: we are upfield of our place
-    const std::string& role = strategy_.role(game().unum);
-    const bool defender = role == "CB" || role == "SB" || role == "DH";
+    const bool defender = isDefender();
     const bool goal_side_needed = their_ball && behind > 1.5 && ball.pos.x < self.pos.x + 3.0 &&
                                   (defender || ball.pos.x < -20.0);
     if (goal_side_needed) return sp.max_dash_power;
@@ -179,9 +183,7 @@ bool SamplePlayer::kickTowardGoal(CommandBuffer& commands) {
 bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands, int max_kicks) {
     const bool set_play = game().mode != PlayMode::PlayOn;
     // An opponent about to reach the ball leaves time for one kick only.
-    for (const PlayerObject* o : world().opponents()) {
-        if (o->pos_count <= 3 && o->dist_from_ball < chain::kOneKickPressDist) max_kicks = 1;
-    }
+    if (chain::oneKickPressed(world())) max_kicks = 1;
     switch (a.kind) {
         case chain::Kind::Pass:
         case chain::Kind::LeadPass:
@@ -401,10 +403,10 @@ bool SamplePlayer::tackle(CommandBuffer& commands) {
     const TackleChoice choice = chooseTackleDirection(
         game().server_param, ball.pos, ball.vel,
         [&](double d) { return tm.accel(d, AngleDeg(self.body), rel); }, mates, opps);
-    const double best_dir = choice.dir;
     debugLog().text(DebugLog::kAction, "tackle p=" + std::to_string(prob) + " dir " +
-                                           std::to_string(best_dir));
-    commands.setBody(command::tackle(best_dir, std::nullopt));
+                                           std::to_string(choice.dir) +
+                                           (choice.to_teammate ? " to a teammate" : ""));
+    commands.setBody(command::tackle(choice.dir, std::nullopt));
     return true;
 }
 
@@ -419,7 +421,7 @@ Vector2D SamplePlayer::defensivePosition(const Vector2D& home, bool mark) const 
         if (std::fabs(o->pos.y - home.y) > 12.0) continue;
         line = std::min(line, o->pos.x - 2.0);
     }
-    target.x = std::max(std::min(line, home.x), -ServerParam::PITCH_HALF_LENGTH + 3.0);
+    target.x = std::max(line, -ServerParam::PITCH_HALF_LENGTH + 3.0);  // line <= home.x
     // And goal-side of the ball itself.
     target.x = std::min(target.x, ball.pos.x - 2.0);
     target.x = std::max(target.x, -ServerParam::PITCH_HALF_LENGTH + 2.0);
@@ -652,8 +654,6 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
         intercept();
         return;
     }
-    const std::string& role = strategy_.role(game().unum);
-    const bool defender = role == "CB" || role == "SB" || role == "DH";
     if (their_ball && opp) {
         // They will have the ball: whoever of us first gets onto the dribbler's way to our
         // goal stands there (he must go round, or into a tackle); chasing him from behind
@@ -677,7 +677,7 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
     Vector2D target = homePosition();
     // Defenders stay goal-side of the attackers near their lane even while we attack: the
     // ball lost upfield is otherwise played behind them.
-    if (defender) target = defensivePosition(target, their_ball);
+    if (isDefender()) target = defensivePosition(target, their_ball);
     // Never wait in an offside position: a pass to us there is a free kick for them.
     if (!their_ball) target.x = std::min(target.x, std::max(world().offsideLineX() - 0.8, ball.pos.x));
     const double power = positioningPower(target);

@@ -27,6 +27,8 @@ class SamplePlayer final : public PlayerAgent {
 
   private:
     bool goalie() const { return config().goalie; }
+    // Back line and holding midfield (CB, SB, DH): they keep goal-side.
+    bool isDefender() const;
     // Where the formation of the situation puts us, for the ball's position.
     Vector2D homePosition() const { return strategy_.homePosition(world(), game().unum); }
     // The ball holder's plan: the chain-action search, its first action executed by the skills.

@@ -32,5 +32,34 @@ TEST(PlanBlock, NobodyFastEnoughMeansNoPlan) {
     EXPECT_FALSE(planBlock(sp, {0.0, 0.0}, 0, {-52.5, 0.0}, behind, 10));
 }
 
+// A tackle of 2.0 toward any absolute direction (the body faces +x, no angle loss).
+Vector2D flatTackle(double d) { return Vector2D::polar2vector(2.0, AngleDeg(d)); }
+
+TEST(TackleDirection, TheBallGoesToTheTeammateWhoGetsItFirst) {
+    const ServerParam sp;
+    // A teammate 15 m ahead, opponents off to one side and behind. Straight ahead he meets
+    // the ball at x = 10.3 (it covers 10.3 m in 6 cycles, he needs 1 + 3.7); the rule takes
+    // the pickup furthest upfield, which lies on the side away from the opponent at (0, 8):
+    // toward +50 degrees that opponent gets there first (cycle 5, the ball at (5.7, 6.8)).
+    const auto c = chooseTackleDirection(sp, {0.0, 0.0}, {0.0, 0.0}, flatTackle, {{15.0, 0.0}},
+                                         {{0.0, 8.0}, {-5.0, -5.0}});
+    EXPECT_TRUE(c.to_teammate);
+    EXPECT_GE(c.end.x, 10.3);
+    EXPECT_LE(c.dir, 0.0);
+}
+
+TEST(TackleDirection, WithNobodyOfOursAroundItIsKeptAwayFromThem) {
+    const ServerParam sp;
+    // One opponent 8 m ahead: straight at him is the worst choice.
+    const auto c =
+        chooseTackleDirection(sp, {0.0, 0.0}, {0.0, 0.0}, flatTackle, {}, {{8.0, 0.0}});
+    EXPECT_FALSE(c.to_teammate);
+    EXPECT_GT(std::fabs(c.dir), 45.0);
+    // Near our own goal the ball is never sent into it.
+    const auto g = chooseTackleDirection(sp, {-48.0, 0.0}, {0.0, 0.0}, flatTackle, {},
+                                         {{-40.0, 0.0}, {-48.0, 6.0}, {-48.0, -6.0}});
+    EXPECT_FALSE(g.end.x < -ServerParam::PITCH_HALF_LENGTH + 1.0 && std::fabs(g.end.y) < 10.0);
+}
+
 }  // namespace
 }  // namespace ss2d

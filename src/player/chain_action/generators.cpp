@@ -56,13 +56,18 @@ std::string kindName(Kind k) {
 
 Context::Context(const ServerParam& sp) : sp_(sp), ball_(sp) {}
 
+const DashDistanceTable& Context::dashTable(const PlayerType& type) const {
+    // Built once per type and thread: the search asks thousands of times a cycle.
+    static thread_local std::map<const PlayerType*, DashDistanceTable> tables;
+    auto it = tables.find(&type);
+    if (it == tables.end()) it = tables.emplace(&type, type.dashDistanceTable(sp_)).first;
+    return it->second;
+}
+
 int Context::reachCycles(const Player& p, const Vector2D& target) const {
     ++work_;
-    static thread_local std::map<const PlayerType*, DashDistanceTable> tables;
     const PlayerType* type = p.type;
     if (!type) return kNever;
-    auto it = tables.find(type);
-    if (it == tables.end()) it = tables.emplace(type, type->dashDistanceTable(sp_)).first;
     double reach = type->kickableArea(sp_);
     // A goalie in his own penalty area can catch a little further.
     if (p.goalie && p.pos.x > ServerParam::PENALTY_AREA_X &&
@@ -71,7 +76,7 @@ int Context::reachCycles(const Player& p, const Vector2D& target) const {
     }
     const double dist = p.pos.dist(target) - reach;
     if (dist <= 0.0) return 0;
-    const int dashes = it->second.cyclesToCover(dist);
+    const int dashes = dashTable(*type).cyclesToCover(dist);
     if (dashes == DashDistanceTable::kNever) return kNever;
     return dashes + (dist > 1.0 ? 1 : 0);  // most of the time one turn first
 }
@@ -80,9 +85,6 @@ int Context::receiverCycles(const Player& p, const Vector2D& target) const {
     ++work_;
     const PlayerType* type = p.type;
     if (!type) return kNever;
-    static thread_local std::map<const PlayerType*, DashDistanceTable> tables;
-    auto it = tables.find(type);
-    if (it == tables.end()) it = tables.emplace(type, type->dashDistanceTable(sp_)).first;
     const Vector2D next = p.pos + p.vel;
     const double dist = next.dist(target) - type->kickableArea(sp_) * 0.7;
     if (dist <= 0.0) return 1;
@@ -95,7 +97,7 @@ int Context::receiverCycles(const Player& p, const Vector2D& target) const {
         const double second = type->effectiveTurn(sp_.maxmoment, speed * type->player_decay);
         turns = angle <= 15.0 ? 0 : angle <= first ? 1 : angle <= first + second ? 2 : 3;
     }
-    const int dashes = it->second.cyclesToCover(dist);
+    const int dashes = dashTable(*type).cyclesToCover(dist);
     if (dashes == DashDistanceTable::kNever) return kNever;
     return 1 + turns + dashes;
 }

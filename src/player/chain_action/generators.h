@@ -41,6 +41,8 @@ class Context {
     long work() const { return work_; }
 
   private:
+    const DashDistanceTable& dashTable(const PlayerType& type) const;
+
     ServerParam sp_;
     BallModel ball_;
     mutable long work_ = 0;

@@ -4,6 +4,13 @@
 
 namespace ss2d::chain {
 
+bool oneKickPressed(const WorldModel& wm) {
+    for (const PlayerObject* p : wm.opponents()) {
+        if (p->pos_count <= 3 && p->dist_from_ball < kOneKickPressDist) return true;
+    }
+    return false;
+}
+
 State rootState(const WorldModel& wm, int max_pos_count) {
     const GameState& g = wm.game();
     auto typeOf = [&](int id) {
@@ -23,9 +30,7 @@ State rootState(const WorldModel& wm, int max_pos_count) {
     s.holder = wm.self().unum;
     s.offside_x = wm.offsideLineX();
     // Pressed (the execution then allows a single kick): what one kick can do from here.
-    for (const PlayerObject* p : wm.opponents()) {
-        if (p->pos_count <= 3 && p->dist_from_ball < kOneKickPressDist) s.one_kick = true;
-    }
+    s.one_kick = oneKickPressed(wm);
     if (s.one_kick) {
         const KickModel km(g.server_param, *typeOf(wm.self().type));
         const double rate = km.kickRate(wm.self().pos, AngleDeg(wm.self().body), wm.ball().pos);
