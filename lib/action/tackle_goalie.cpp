@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <vector>
 
 #include "action/action_context.h"
 #include "action/body_move.h"
@@ -73,7 +75,71 @@ bool GoalieMove::execute(const WorldModel& world, CommandBuffer& commands) const
     o.max_power = max_power;
     o.back_dash = true;
     if (GoToPoint(target, o).execute(world, commands)) return true;
-    return TurnToPoint{world.ball().pos, 10.0}.execute(world, commands);
+    // In place: the body square to the ball's line, so a shot either side is a full forward
+    // or back dash away, not a side dash at side_dash_rate (the neck keeps the ball in view).
+    const AngleDeg to_ball = (world.ball().pos - world.self().pos).th();
+    const AngleDeg body(world.self().body);
+    const AngleDeg a = to_ball + 90.0, b = to_ball - 90.0;
+    const AngleDeg face = std::fabs((a - body).degree()) <= std::fabs((b - body).degree()) ? a : b;
+    return TurnToAngle{face, 15.0}.execute(world, commands);
+}
+
+std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, double reach,
+                                                  int horizon) {
+    const PlayerModel& pm = ctx.player();
+    const BallModel& bm = ctx.ballModel();
+    std::vector<Vector2D> path;  // ball at cycles 1..n, until it crosses the goal line
+    BallState b = ctx.ball();
+    for (int k = 1; k <= horizon; ++k) {
+        b = bm.step(b);
+        if (b.pos.x < -ServerParam::PITCH_HALF_LENGTH) break;
+        path.push_back(b.pos);
+    }
+    if (path.empty()) return std::nullopt;
+    auto firstWithin = [&](const std::function<PlayerState(const PlayerState&)>& step) {
+        PlayerState s = ctx.self();
+        for (std::size_t k = 0; k < path.size(); ++k) {
+            s = step(s);
+            if (s.pos.dist(path[k]) <= reach) return static_cast<int>(k) + 1;
+        }
+        return -1;
+    };
+    std::optional<Plan> best;
+    const int wait = firstWithin([&](const PlayerState& s) { return pm.idle(s); });
+    if (wait > 0) best = Plan{0.0, true, wait};
+    // Every 15 degrees, plus straight at each point of the path (rounded to the dash step).
+    std::vector<double> dirs;
+    for (double d = -180.0; d < 180.0; d += 15.0) dirs.push_back(d);
+    const double step = std::max(1.0, ctx.sp().dash_angle_step);
+    for (const Vector2D& p : path) {
+        const double rel = ((p - ctx.self().pos).th() - ctx.self().body).degree();
+        dirs.push_back(std::round(rel / step) * step);
+    }
+    for (double d : dirs) {
+        const int k = firstWithin([&](const PlayerState& s) {
+            return pm.dash(s, ctx.sp().max_dash_power, d);
+        });
+        if (k <= 0) continue;
+        // Sooner wins; level, the smaller turn away from straight ahead (a forward dash).
+        if (!best || k < best->cycle ||
+            (k == best->cycle && !best->wait && std::fabs(d) < std::fabs(best->dash_dir))) {
+            best = Plan{d, false, k};
+        }
+    }
+    return best;
+}
+
+bool GoalieSave::execute(const WorldModel& world, CommandBuffer& commands) const {
+    if (!world.ball().known() || !world.self().goalie) return false;
+    const ActionContext ctx(world);
+    const auto p = plan(ctx, selfPlayerType(world).reliableCatchableArea(world.game().server_param));
+    if (!p) return false;
+    if (p->wait) {
+        // Square up to the ball meanwhile (a turn does not move us off its path).
+        return TurnToPoint{world.ball().pos, 10.0}.execute(world, commands) || true;
+    }
+    commands.setBody(command::dash(world.game().server_param.max_dash_power, p->dash_dir));
+    return true;
 }
 
 }  // namespace ss2d

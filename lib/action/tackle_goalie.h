@@ -1,6 +1,9 @@
 // Tackle toward a direction; the goalie's catch and positioning.
 #pragma once
 
+#include <optional>
+
+#include "action/action_context.h"
 #include "geom/angle_deg.h"
 #include "geom/vector2d.h"
 #include "param/server_param.h"
@@ -30,8 +33,8 @@ struct GoalieCatch {
 };
 
 // The goalie stands on the bisector of the angle the posts make at the ball, `depth` metres
-// from the goal centre (less when the ball is near), faces the ball when there, and moves
-// backward when that is faster.
+// from the goal centre (less when the ball is near), stands square to the ball's line when
+// there (shots either side are forward or back dashes), and moves backward when faster.
 struct GoalieMove {
     double depth = 4.0;
     double tolerance = 0.7;
@@ -39,6 +42,22 @@ struct GoalieMove {
 
     static Vector2D guardPoint(const Vector2D& ball, double depth,
                                double goal_half_width = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH);
+    bool execute(const WorldModel& world, CommandBuffer& commands) const;
+};
+
+// A shot on its way into our goal: the full-power dash, in whichever direction the v19 dash
+// allows (side and back dashes at their reduced rates), that brings the ball within the
+// goalie's reliable catch reach soonest before it crosses the line. No turn: a turn costs a
+// cycle the shot does not leave (the generic intercept turns first, and on a noisy fast ball
+// turns again every cycle).
+struct GoalieSave {
+    struct Plan {
+        double dash_dir = 0.0;  // relative to the body, degrees; meaningless when wait
+        bool wait = false;      // the ball comes within reach without a dash
+        int cycle = 0;          // when the ball is within reach
+    };
+    // Nothing when no dash gets there before the ball crosses the goal line (x = -52.5).
+    static std::optional<Plan> plan(const ActionContext& ctx, double reach, int horizon = 20);
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
 };
 

@@ -124,4 +124,46 @@ std::optional<Vector2D> markSpot(const WorldModel& wm, const Vector2D& home, dou
     return target->pos + to_goal * (1.5 / std::max(1.5, to_goal.r()));
 }
 
+std::vector<std::pair<int, int>> assignMarkers(const std::vector<MarkCandidate>& markers,
+                                               const std::vector<Vector2D>& opponents) {
+    const Vector2D goal(-ServerParam::PITCH_HALF_LENGTH, 0.0);
+    std::vector<int> order(opponents.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return opponents[static_cast<std::size_t>(a)].dist(goal) <
+               opponents[static_cast<std::size_t>(b)].dist(goal);
+    });
+    std::vector<bool> taken(markers.size(), false);
+    std::vector<std::pair<int, int>> out;
+    for (int oi : order) {
+        const Vector2D& o = opponents[static_cast<std::size_t>(oi)];
+        int best = -1;
+        double best_d = 1e9;
+        for (std::size_t m = 0; m < markers.size(); ++m) {
+            const double d = markers[m].home.dist(o);
+            if (taken[m] || d > markers[m].range || d >= best_d) continue;
+            best = static_cast<int>(m);
+            best_d = d;
+        }
+        if (best < 0) continue;
+        taken[static_cast<std::size_t>(best)] = true;
+        out.emplace_back(markers[static_cast<std::size_t>(best)].unum, oi);
+    }
+    return out;
+}
+
+Vector2D markPoint(const Vector2D& opp, const Vector2D& ball) {
+    const Vector2D goal(-ServerParam::PITCH_HALF_LENGTH, 0.0);
+    const Vector2D to_goal = goal - opp;
+    const Vector2D to_ball = ball - opp;
+    if (to_goal.r() < 1e-6) return opp;
+    Vector2D dir = to_goal / to_goal.r() * 0.7;
+    if (to_ball.r() > 1e-6) dir += to_ball / to_ball.r() * 0.3;
+    if (dir.r() < 1e-6) dir = to_goal / to_goal.r();
+    // Tight (1 m) when the ball is near and a pass to him is coming, looser (up to 3 m, still
+    // first to a ball played behind him) when it is far.
+    const double gap = std::clamp(0.1 * to_ball.r(), 1.0, 3.0);
+    return opp + dir * (std::min(gap, 0.5 * to_goal.r()) / dir.r());
+}
+
 }  // namespace ss2d

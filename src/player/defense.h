@@ -56,4 +56,21 @@ TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
 // Marking: the spot goal-side of the opponent nearest to `home` (within `radius`), or nothing.
 std::optional<Vector2D> markSpot(const WorldModel& wm, const Vector2D& home, double radius = 10.0);
 
+// Team marking while they have the ball. Every player computes the same assignment from the
+// formation homes (not from where teammates happen to stand), so one marker goes to each
+// dangerous opponent and nobody doubles up.
+struct MarkCandidate {
+    int unum = 0;
+    Vector2D home;       // the marker's formation home for this ball position
+    double range = 0.0;  // the furthest opponent from home he takes on
+};
+// Greedy, most dangerous first (nearest our goal centre): each opponent gets the free candidate
+// whose home is nearest, within that candidate's range. Result: (marker unum, opponent index).
+std::vector<std::pair<int, int>> assignMarkers(const std::vector<MarkCandidate>& markers,
+                                               const std::vector<Vector2D>& opponents);
+// Where the marker of an opponent at `opp` stands: between him and our goal centre (not merely
+// at a smaller x: an attacker on the byline is marked from inside, not from the goal line),
+// leaning toward the ball to cut the pass, closer the nearer the ball.
+Vector2D markPoint(const Vector2D& opp, const Vector2D& ball);
+
 }  // namespace ss2d

@@ -231,7 +231,8 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     }
     committed_.reset();
     const chain::Context ctx(game().server_param);
-    const chain::State root = chain::rootState(world());
+    // At a restart the others stand still at their places: older sightings still hold.
+    const chain::State root = chain::rootState(world(), set_play ? 30 : 10);
     const auto result = (set_play ? restart_search_ : search_).search(root, ctx);
     if (!result.path.empty()) {
         const chain::Action& first = result.path.front();
@@ -412,7 +413,8 @@ bool SamplePlayer::tackle(CommandBuffer& commands) {
 
 Vector2D SamplePlayer::defensivePosition(const Vector2D& home, bool mark) const {
     // The back line stays goal-side of every attacker near its lane, so a ball played
-    // behind it finds a defender first; never above the formation's line.
+    // behind it finds a defender first; never above the formation's line, and never down on
+    // the goal line for an attacker out by the byline (that one is marked from inside).
     const BallObject& ball = world().ball();
     Vector2D target = home;
     double line = home.x;
@@ -421,15 +423,47 @@ Vector2D SamplePlayer::defensivePosition(const Vector2D& home, bool mark) const 
         if (std::fabs(o->pos.y - home.y) > 12.0) continue;
         line = std::min(line, o->pos.x - 2.0);
     }
-    target.x = std::max(line, -ServerParam::PITCH_HALF_LENGTH + 3.0);  // line <= home.x
-    // And goal-side of the ball itself.
-    target.x = std::min(target.x, ball.pos.x - 2.0);
-    target.x = std::max(target.x, -ServerParam::PITCH_HALF_LENGTH + 2.0);
+    target.x = std::min(home.x, std::max(line, kDeepestLine));
+    // And goal-side of the ball itself while it is outside our area.
+    if (ball.pos.x > -ServerParam::PENALTY_AREA_X) {
+        target.x = std::max(std::min(target.x, ball.pos.x - 2.0), kDeepestLine);
+    }
     if (!mark) return target;
     if (const auto spot = markSpot(world(), target, 6.0)) {
         target = Vector2D(std::min(spot->x, target.x + 1.0), spot->y);
     }
     return target;
+}
+
+std::optional<Vector2D> SamplePlayer::markTarget() const {
+    const BallObject& ball = world().ball();
+    // The one of us first to the ball presses it; he marks nobody.
+    int presser = game().unum;
+    const InterceptResult* mate = world().fastestTeammate();
+    if (mate && mate->cycle < world().selfInterceptCycle()) {
+        presser = world().players()[static_cast<std::size_t>(mate->id)].unum;
+    }
+    std::vector<MarkCandidate> markers;
+    for (int u = 2; u <= 11; ++u) {
+        const std::string& role = strategy_.role(u);
+        const double range = role == "CB" || role == "SB" || role == "DH" ? 15.0
+                             : role == "OH"                               ? 10.0
+                                                                          : 0.0;
+        if (range <= 0.0 || u == presser) continue;
+        markers.push_back({u, strategy_.homePosition(world(), u), range});
+    }
+    // The dangerous ones: in our half, not far ahead of the ball, not the man on the ball
+    // (the presser's, or the blocker's).
+    std::vector<Vector2D> opps;
+    for (const PlayerObject* o : world().opponents()) {
+        if (o->goalie || o->pos_count > 8 || o->dist_from_ball < 3.0) continue;
+        if (o->pos.x > std::min(0.0, ball.pos.x + 15.0)) continue;
+        opps.push_back(o->pos);
+    }
+    for (const auto& [unum, oi] : assignMarkers(markers, opps)) {
+        if (unum == game().unum) return markPoint(opps[static_cast<std::size_t>(oi)], ball.pos);
+    }
+    return std::nullopt;
 }
 
 bool SamplePlayer::goalieInterceptShot(CommandBuffer& commands) {
@@ -439,6 +473,10 @@ bool SamplePlayer::goalieInterceptShot(CommandBuffer& commands) {
     const double t = (-ServerParam::PITCH_HALF_LENGTH - ball.pos.x) / ball.vel.x;
     const double y = ball.pos.y + ball.vel.y * t;
     if (std::fabs(y) > 0.5 * game().server_param.goal_width + 2.0) return false;
+    if (GoalieSave().execute(world(), commands)) {
+        debugLog().text(DebugLog::kAction, "goalie save");
+        return true;
+    }
     InterceptOptions o;
     o.catch_area = true;
     return Intercept(o).execute(world(), commands);
@@ -570,9 +608,14 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
         return true;
     }
     const bool kick_off = m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight;
-    if (!kick_off && game().time.cycle - mode_since_ < 15) {
-        // Give the others time to take their places; face the opponent goal meanwhile.
-        TurnToPoint{Vector2D(52.5, 0.0), 10.0}.execute(world(), commands);
+    int mates_seen = 0;
+    for (const PlayerObject* p : world().teammates()) mates_seen += p->pos_count <= 3 ? 1 : 0;
+    const bool look_back = kick_off && mates_seen < 3 && game().time.cycle - mode_since_ < 40;
+    if (look_back || (!kick_off && game().time.cycle - mode_since_ < 15)) {
+        // Give the others time to take their places; face the opponent goal meanwhile. At
+        // the kick-off everyone of ours is behind: face them, or nobody is there to pass to
+        // and the ball goes forward to them.
+        TurnToPoint{Vector2D(kick_off ? -52.5 : 52.5, 0.0), 10.0}.execute(world(), commands);
         return true;
     }
     return playTheBall(commands) || kickTowardGoal(commands) ||
@@ -674,10 +717,21 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
         intercept();
         return;
     }
+    if (their_ball) {
+        if (const auto spot = markTarget()) {
+            const double power = positioningPower(*spot);
+            debugLog().circle(DebugLog::kBlock, spot->x, spot->y, 0.3, "orange");
+            debugLog().text(DebugLog::kAction, "mark " + std::to_string(spot->x) + " " +
+                                                   std::to_string(spot->y) + " power " +
+                                                   std::to_string(power));
+            goTo(*spot, 0.5, power, commands);
+            return;
+        }
+    }
     Vector2D target = homePosition();
     // Defenders stay goal-side of the attackers near their lane even while we attack: the
     // ball lost upfield is otherwise played behind them.
-    if (isDefender()) target = defensivePosition(target, their_ball);
+    if (isDefender()) target = defensivePosition(target, false);
     // Never wait in an offside position: a pass to us there is a free kick for them.
     if (!their_ball) target.x = std::min(target.x, std::max(world().offsideLineX() - 0.8, ball.pos.x));
     const double power = positioningPower(target);

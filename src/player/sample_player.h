@@ -51,6 +51,8 @@ class SamplePlayer final : public PlayerAgent {
     // Defenders: the home position pulled goal-side of the attackers near it (and, with
     // `mark`, onto the nearest attacker's goal side).
     Vector2D defensivePosition(const Vector2D& home, bool mark) const;
+    // Their ball: the spot of the opponent this player marks in the team's assignment, if any.
+    std::optional<Vector2D> markTarget() const;
     bool goalieInterceptShot(CommandBuffer& commands);
     // The say message of this cycle (lib/comm), if we have something worth telling.
     void say(CommandBuffer& commands);
@@ -84,6 +86,8 @@ class SamplePlayer final : public PlayerAgent {
     bool last_touch_ours_ = false;
     void trackLastTouch();       // stamina policy: jog until the tank refills
     static constexpr int kSetPlayHandOver = 40;  // see takeSetPlay()
+    // The deepest a defender stands in open play (a step in front of the goal area line).
+    static constexpr double kDeepestLine = -46.5;
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
     int mode_since_ = 0;            // cycle the current play mode began
     PlayMode last_mode_ = PlayMode::BeforeKickOff;

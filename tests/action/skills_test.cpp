@@ -269,6 +269,38 @@ TEST(Goalie, CatchesInThePenaltyAreaOnlyAndGuardsTheLine) {
     EXPECT_NEAR(c.y, 0.0, 1e-9);
 }
 
+TEST(Goalie, SavesAShotWithoutTurningWhenSquareToTheBall) {
+    // A shot from (-36, 4.3) at (-2.9, 0.24) crosses the line near y = 5.5 in 7 cycles. A goalie
+    // at (-48.5, 0.5) square to it (body +90, toward the far post side) gets it with forward
+    // dashes: at cycle 5 he is at y ~ 4.8, 0.6 m from the ball.
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    PlayerState self;
+    self.pos = {-48.5, 0.5};
+    self.body = AngleDeg(90.0);
+    self.stamina = sp.stamina_max;
+    const BallState ball{{-36.0, 4.3}, {-2.9, 0.24}};
+    const double reach = type.reliableCatchableArea(sp);
+    const auto square = GoalieSave::plan(ActionContext(sp, type, self, ball), reach);
+    ASSERT_TRUE(square);
+    EXPECT_FALSE(square->wait);
+    EXPECT_LT(std::fabs(square->dash_dir), 20.0);
+    EXPECT_LE(square->cycle, 5);
+    // Facing the ball the same goalie has only side dashes (side_dash_rate 0.4): later or never.
+    self.body = AngleDeg(0.0);
+    const auto facing = GoalieSave::plan(ActionContext(sp, type, self, ball), reach);
+    EXPECT_TRUE(!facing || facing->cycle > square->cycle);
+    // A ball reaching him next cycle: no dash needed (a dash could not be sooner).
+    self.pos = {-39.5, 4.6};
+    const auto wait = GoalieSave::plan(ActionContext(sp, type, self, ball), reach);
+    ASSERT_TRUE(wait);
+    EXPECT_TRUE(wait->wait);
+    EXPECT_EQ(wait->cycle, 1);
+    // Far out of reach (the other post, 10 m away): nothing to do.
+    self.pos = {-51.5, -6.0};
+    EXPECT_FALSE(GoalieSave::plan(ActionContext(sp, type, self, ball), reach));
+}
+
 // ---------------------------------------------------------------- neck, view
 
 TEST(Neck, LooksAtTheBallFromWhereTheBodyWillFace) {

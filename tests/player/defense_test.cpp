@@ -61,5 +61,37 @@ TEST(TackleDirection, WithNobodyOfOursAroundItIsKeptAwayFromThem) {
     EXPECT_FALSE(g.end.x < -ServerParam::PITCH_HALF_LENGTH + 1.0 && std::fabs(g.end.y) < 10.0);
 }
 
+TEST(AssignMarkers, TheMostDangerousOpponentGetsTheNearestMarkerAndNobodyIsDoubled) {
+    // Two attackers: A near the penalty spot, B out wide. Marker 2's home is nearest both; A is
+    // nearer our goal, so 2 takes A and B goes to 4 (in his range); 6 is too far from either.
+    const std::vector<MarkCandidate> markers = {
+        {2, {-44.0, -4.0}, 15.0}, {4, {-44.0, -16.0}, 15.0}, {6, {-20.0, 0.0}, 10.0}};
+    const std::vector<Vector2D> opps = {{-40.0, -12.0}, {-41.0, -1.0}};
+    const auto a = assignMarkers(markers, opps);
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[0], std::make_pair(2, 1));
+    EXPECT_EQ(a[1], std::make_pair(4, 0));
+}
+
+TEST(AssignMarkers, AnOpponentOutOfEveryRangeIsLeftAlone) {
+    const std::vector<MarkCandidate> markers = {{2, {-40.0, 0.0}, 10.0}};
+    EXPECT_TRUE(assignMarkers(markers, {{-10.0, 0.0}}).empty());
+    EXPECT_TRUE(assignMarkers({}, {{-40.0, 0.0}}).empty());
+}
+
+TEST(MarkPoint, BetweenTheAttackerAndTheGoalCentreNotOnTheGoalLine) {
+    // An attacker on the byline (x = -50, y = -16): his marker stands inside, toward the goal
+    // centre, not behind him at a smaller x.
+    const Vector2D opp(-50.0, -16.0);
+    const Vector2D ball(-48.0, -28.0);
+    const Vector2D m = markPoint(opp, ball);
+    EXPECT_GT(m.y, opp.y);                      // toward y = 0
+    EXPECT_LT(m.dist(Vector2D(-52.5, 0.0)), opp.dist(Vector2D(-52.5, 0.0)));
+    EXPECT_NEAR(m.dist(opp), 0.1 * opp.dist(ball), 1e-9);  // 0.1 x the ball distance
+    // A far ball: looser, at most 3 m; a near one: 1 m.
+    EXPECT_NEAR(markPoint({-30.0, 0.0}, {10.0, 0.0}).dist({-30.0, 0.0}), 3.0, 1e-9);
+    EXPECT_NEAR(markPoint({-30.0, 0.0}, {-28.0, 0.0}).dist({-30.0, 0.0}), 1.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace ss2d
