@@ -7,6 +7,7 @@ add_library(ss2d_chain STATIC
   strategy.cpp
   defense.cpp
   team_options.cpp
+  unmark.cpp
 )
 target_include_directories(ss2d_chain PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ss2d_chain PUBLIC ss2d_world ss2d_physics ss2d_formation Boost::program_options)

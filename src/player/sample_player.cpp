@@ -8,6 +8,7 @@
 #include "chain_action/state_builder.h"
 #include "comm/say_codec.h"
 #include "defense.h"
+#include "unmark.h"
 #include "geom/angle_deg.h"
 #include "physics/catch_model.h"
 #include "physics/tackle_model.h"
@@ -435,6 +436,28 @@ Vector2D SamplePlayer::defensivePosition(const Vector2D& home, bool mark) const 
     return target;
 }
 
+Vector2D SamplePlayer::unmarkedPosition(const Vector2D& home) {
+    const InterceptResult* mate = world().fastestTeammate();
+    if (!mate || mate->cycle > world().selfInterceptCycle()) {
+        last_unmark_.reset();
+        return home;
+    }
+    const int holder = world().players()[static_cast<std::size_t>(mate->id)].unum;
+    if (holder <= 0 || holder == game().unum) return home;
+    chain::State s = chain::rootState(world());
+    s.holder = holder;
+    s.ball = mate->point;
+    const chain::Context ctx(game().server_param);
+    UnmarkOptions o;
+    o.previous = last_unmark_;
+    const auto spot = unmarkSpot(s, ctx, game().unum, home, o);
+    last_unmark_ = spot ? std::optional<Vector2D>(spot->pos) : std::nullopt;
+    if (!spot) return home;
+    debugLog().circle(DebugLog::kAction, spot->pos.x, spot->pos.y, 0.4, "green");
+    debugLog().text(DebugLog::kAction, "unmark margin " + std::to_string(spot->margin));
+    return spot->pos;
+}
+
 std::optional<Vector2D> SamplePlayer::markTarget() const {
     const BallObject& ball = world().ball();
     // The one of us first to the ball presses it; he marks nobody.
@@ -728,7 +751,7 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
             return;
         }
     }
-    Vector2D target = homePosition();
+    Vector2D target = their_ball || isDefender() ? homePosition() : unmarkedPosition(homePosition());
     // Defenders stay goal-side of the attackers near their lane even while we attack: the
     // ball lost upfield is otherwise played behind them.
     if (isDefender()) target = defensivePosition(target, false);

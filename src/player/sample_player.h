@@ -53,6 +53,8 @@ class SamplePlayer final : public PlayerAgent {
     Vector2D defensivePosition(const Vector2D& home, bool mark) const;
     // Their ball: the spot of the opponent this player marks in the team's assignment, if any.
     std::optional<Vector2D> markTarget() const;
+    // Our ball, off the ball: a spot near home the holder can pass to (unmark.h), or home.
+    Vector2D unmarkedPosition(const Vector2D& home);
     bool goalieInterceptShot(CommandBuffer& commands);
     // The say message of this cycle (lib/comm), if we have something worth telling.
     void say(CommandBuffer& commands);
@@ -86,6 +88,7 @@ class SamplePlayer final : public PlayerAgent {
     bool last_touch_ours_ = false;
     void trackLastTouch();       // stamina policy: jog until the tank refills
     static constexpr int kSetPlayHandOver = 40;  // see takeSetPlay()
+    std::optional<Vector2D> last_unmark_;
     // The deepest a defender stands in open play (a step in front of the goal area line).
     static constexpr double kDeepestLine = -46.5;
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
