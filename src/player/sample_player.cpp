@@ -234,7 +234,17 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     const chain::Context ctx(game().server_param);
     // At a restart the others stand still at their places: older sightings still hold.
     const chain::State root = chain::rootState(world(), set_play ? 30 : 10);
-    const auto result = (set_play ? restart_search_ : search_).search(root, ctx);
+    // In our own third a dribble lost is a chance for them: a pass, a shot or a clear only
+    // (the restart generators), and with none of those the ball is kept while nobody is near,
+    // else cleared.
+    const bool own_third = world().ball().pos.x < kDefensiveZoneX;
+    const auto result = (set_play || own_third ? restart_search_ : search_).search(root, ctx);
+    if (own_third && !set_play && result.path.empty()) {
+        HoldBall hold;
+        hold.table = &kickTable();
+        if (nearestOpponentToBall() > 6.0 && hold.execute(world(), commands)) return true;
+        if (ClearBall().execute(world(), commands)) return true;
+    }
     if (!result.path.empty()) {
         const chain::Action& first = result.path.front();
         debugLog().text(DebugLog::kActionChain, "chain " + chain::kindName(first.kind) + " to " +

@@ -88,6 +88,8 @@ class SamplePlayer final : public PlayerAgent {
     bool last_touch_ours_ = false;
     void trackLastTouch();       // stamina policy: jog until the tank refills
     static constexpr int kSetPlayHandOver = 40;  // see takeSetPlay()
+    // Behind this x the ball is passed or cleared, never dribbled (see playTheBall()).
+    static constexpr double kDefensiveZoneX = -30.0;
     std::optional<Vector2D> last_unmark_;
     // The deepest a defender stands in open play (a step in front of the goal area line).
     static constexpr double kDeepestLine = -46.5;
