@@ -101,7 +101,6 @@ bool StopBall::execute(const WorldModel& world, CommandBuffer& commands) const {
 }
 
 std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionContext& ctx) {
-    constexpr int kClearLookahead = 12;
     if (!ctx.kickable()) return std::nullopt;
     const KickModel& km = ctx.kick();
     const double rate = ctx.kickRate();
@@ -112,25 +111,15 @@ std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionCon
         const AngleDeg dir(d);
         const auto s = km.maxSpeedToward(ctx.ball().vel, dir, rate);
         if (!s || *s < 0.3) continue;
-        // Opponents who can get to the ball on its way are likely to win it back: follow the
-        // ball cycle by cycle against each one's reach (a first step, then ~1 m a cycle). An
-        // opponent 3 m away 30 degrees off the line still gets there; one far out does not.
-        int blocked_at = kClearLookahead + 1;
-        {
-            Vector2D b = from;
-            Vector2D v = Vector2D::polar2vector(*s, dir);
-            for (int t = 1; t <= kClearLookahead && blocked_at > kClearLookahead; ++t) {
-                b += v;
-                v *= ctx.ballModel().decay();
-                for (const Threat& th : ctx.threats()) {
-                    if (b.dist(th.pos) < th.radius + th.step + 0.95 * (t - 1)) blocked_at = t;
-                }
-            }
+        // Opponents near the line are likely to win it back.
+        double block = 0.0;
+        for (const Threat& t : ctx.threats()) {
+            const Vector2D rel = t.pos - from;
+            const double dist = rel.r();
+            if (dist > 35.0) continue;
+            const double off = std::fabs((rel.th() - dir).degree());
+            if (off < 25.0) block = std::max(block, (1.0 - off / 25.0) * (1.0 - dist / 35.0));
         }
-        const double block =
-            blocked_at <= kClearLookahead
-                ? 1.0 - static_cast<double>(blocked_at - 1) / kClearLookahead
-                : 0.0;
         // Toward the touchline from near our goal is as good as forward.
         const double score = *s * (1.0 - block) + 0.3 * std::cos(dir.radian());
         if (score > best) {
