@@ -96,17 +96,15 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
         path.push_back(b.pos);
     }
     if (path.empty()) return std::nullopt;
-    auto firstWithin = [&](const std::function<PlayerState(const PlayerState&)>& step) {
+    auto firstWithin = [&](const std::function<PlayerState(const PlayerState&)>& step,
+                           double r) {
         PlayerState s = ctx.self();
         for (std::size_t k = 0; k < path.size(); ++k) {
             s = step(s);
-            if (s.pos.dist(path[k]) <= reach) return static_cast<int>(k) + 1;
+            if (s.pos.dist(path[k]) <= r) return static_cast<int>(k) + 1;
         }
         return -1;
     };
-    std::optional<Plan> best;
-    const int wait = firstWithin([&](const PlayerState& s) { return pm.idle(s); });
-    if (wait > 0) best = Plan{0.0, true, wait};
     // Every 15 degrees, plus straight at each point of the path (rounded to the dash step).
     std::vector<double> dirs;
     for (double d = -180.0; d < 180.0; d += 15.0) dirs.push_back(d);
@@ -115,29 +113,34 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
         const double rel = ((p - ctx.self().pos).th() - ctx.self().body).degree();
         dirs.push_back(std::round(rel / step) * step);
     }
-    for (double d : dirs) {
-        const int k = firstWithin([&](const PlayerState& s) {
-            return pm.dash(s, ctx.sp().max_dash_power, d);
-        });
-        if (k <= 0) continue;
-        // Sooner wins; level, the smaller turn away from straight ahead (a forward dash).
-        if (!best || k < best->cycle ||
-            (k == best->cycle && !best->wait && std::fabs(d) < std::fabs(best->dash_dir))) {
-            best = Plan{d, false, k};
+    // The ball well inside the reach first (the seen ball is off by a few decimetres: a plan
+    // that gets it only at the edge fails half the time), then anywhere within it.
+    for (double r : {kSolidShare * reach, reach}) {
+        std::optional<Plan> best;
+        const int wait = firstWithin([&](const PlayerState& s) { return pm.idle(s); }, r);
+        if (wait > 0) best = Plan{0.0, true, wait};
+        for (double d : dirs) {
+            const int k = firstWithin(
+                [&](const PlayerState& s) { return pm.dash(s, ctx.sp().max_dash_power, d); }, r);
+            if (k <= 0) continue;
+            // Sooner wins; level, the smaller turn away from straight ahead (a forward dash).
+            if (!best || k < best->cycle ||
+                (k == best->cycle && !best->wait && std::fabs(d) < std::fabs(best->dash_dir))) {
+                best = Plan{d, false, k};
+            }
         }
+        if (best) return best;
     }
-    return best;
+    return std::nullopt;
 }
 
 bool GoalieSave::execute(const WorldModel& world, CommandBuffer& commands) const {
     if (!world.ball().known() || !world.self().goalie) return false;
     const ActionContext ctx(world);
-    const auto p = plan(ctx, selfPlayerType(world).reliableCatchableArea(world.game().server_param));
+    // The catch rectangle's reliable length: its far corners need the exact direction.
+    const auto p = plan(ctx, selfPlayerType(world).reliableCatchLength(world.game().server_param));
     if (!p) return false;
-    if (p->wait) {
-        // Square up to the ball meanwhile (a turn does not move us off its path).
-        return TurnToPoint{world.ball().pos, 10.0}.execute(world, commands) || true;
-    }
+    if (p->wait) return true;  // on its path already: no turn (it would cost the next dash)
     commands.setBody(command::dash(world.game().server_param.max_dash_power, p->dash_dir));
     return true;
 }

@@ -56,6 +56,8 @@ struct GoalieSave {
         bool wait = false;      // the ball comes within reach without a dash
         int cycle = 0;          // when the ball is within reach
     };
+    // Plans that bring the ball within kSolidShare of the reach come first.
+    static constexpr double kSolidShare = 0.6;
     // Nothing when no dash gets there before the ball crosses the goal line (x = -52.5).
     static std::optional<Plan> plan(const ActionContext& ctx, double reach, int horizon = 20);
     bool execute(const WorldModel& world, CommandBuffer& commands) const;

@@ -680,7 +680,7 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     }
     // Stand on the line from the goal centre to the ball, a few metres out.
     GoalieMove move;
-    move.tolerance = 1.0;
+    move.tolerance = ball.dist_from_self < 25.0 ? 0.5 : 1.0;  // near: every decimetre of angle counts
     move.max_power = 80.0;
     move.execute(world(), commands);
 }
