@@ -151,7 +151,10 @@ void analyse(const std::string& path, Results& r) {
                 if (!other_near && !pending.collided) {
                     const double err = pending.ball.pos.dist(ball);
                     (pending.kicked ? r.ball_kicked : r.ball_free).add(err);
-                    if (!pending.kicked) {
+                    // Relative to the server's noise only for a fast ball: slower, the noise
+                    // bound shrinks below the world model's own velocity error (~0.06, see
+                    // world_accuracy_test) and the ratio measures that instead of the physics.
+                    if (!pending.kicked && pending.ball.vel.r() >= 1.0) {
                         // In units of the server's noise, ball_rand * speed per axis.
                         const double bound = wm.game().server_param.ball_rand *
                                              pending.ball.vel.r() / wm.game().server_param.ball_decay;
