@@ -280,7 +280,7 @@ TEST(Goalie, SavesAShotWithoutTurningWhenSquareToTheBall) {
     self.body = AngleDeg(90.0);
     self.stamina = sp.stamina_max;
     const BallState ball{{-36.0, 4.3}, {-2.9, 0.24}};
-    const double reach = type.reliableCatchableArea(sp);
+    const double reach = type.reliableCatchLength(sp);  // what GoalieSave::execute uses
     const auto square = GoalieSave::plan(ActionContext(sp, type, self, ball), reach);
     ASSERT_TRUE(square);
     EXPECT_FALSE(square->wait);
