@@ -38,15 +38,6 @@ bool SamplePlayer::theirSetPlay() const {
     return s != Side::Neutral && s != game().side;
 }
 
-int SamplePlayer::teammatesNearerToBall() const {
-    const BallObject& ball = world().ball();
-    int n = 0;
-    for (const PlayerObject* p : world().teammates()) {
-        if (p->pos_count < 5 && p->dist_from_ball + 0.5 < ball.dist_from_self) ++n;
-    }
-    return n;
-}
-
 double SamplePlayer::nearestOpponentToBall() const {
     double best = 1e3;
     for (const PlayerObject* p : world().opponents()) {
@@ -128,13 +119,18 @@ void SamplePlayer::goTo(const Vector2D& target, double tolerance, double power,
 
 bool SamplePlayer::restartLock() {
     // Whoever restarts play must not touch the ball again before another player has
-    // (free_kick_fault). Someone else nearer the ball, or a new set play, lifts the lock.
+    // (free_kick_fault). The ball within another player's reach (he has played it, or can),
+    // or a new set play, lifts the lock; merely being nearer does not (a teammate nearer a
+    // ball that rolls back to the taker has not touched it).
     if (set_play_kick_cycle_ < 0) return false;
-    const double my_dist = world().ball().dist_from_self;
-    const bool someone_nearer =
-        teammatesNearerToBall() > 0 || nearestOpponentToBall() + 0.5 < my_dist;
-    const bool new_restart = game().mode != PlayMode::PlayOn && my_dist > 3.0;
-    if (someone_nearer || new_restart || game().time.cycle - set_play_kick_cycle_ > 100) {
+    bool someone_touched = false;
+    for (const PlayerObject& p : world().players()) {
+        if (p.pos_count <= 1 && world().kickableBy(p)) someone_touched = true;
+    }
+    // A set play begun after our kick (not the same goal kick still running: the ball not yet
+    // out of the area, where a kick after a dash is a fault too).
+    const bool new_restart = game().mode != PlayMode::PlayOn && mode_since_ > set_play_kick_cycle_;
+    if (someone_touched || new_restart || game().time.cycle - set_play_kick_cycle_ > 100) {
         set_play_kick_cycle_ = -1;
         return false;
     }
@@ -258,7 +254,14 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
         // From our own third a risky pass is a gift: only a clearly safe one, else clear.
         const bool risky = world().ball().pos.x < -25.0 && first.kind != chain::Kind::Shoot &&
                            first.kind != chain::Kind::Clear && first.safety_margin < 3;
-        if (risky) {
+        // A goal kick must leave our area in one go: the taker may not kick it again after a
+        // dash before it has (free_kick_fault), and nobody else may play it there.
+        const bool goal_kick =
+            game().mode == PlayMode::GoalKickLeft || game().mode == PlayMode::GoalKickRight;
+        const bool stays_in_area = goal_kick &&
+                                   first.target.x < -ServerParam::PENALTY_AREA_X + 1.0 &&
+                                   std::fabs(first.target.y) < ServerParam::PENALTY_AREA_HALF_WIDTH + 1.0;
+        if (risky || stays_in_area) {
             if (ClearBall().execute(world(), commands)) {
                 if (set_play) set_play_kick_cycle_ = game().time.cycle;
                 return true;
@@ -385,7 +388,8 @@ void SamplePlayer::say(CommandBuffer& commands) {
 }
 
 bool SamplePlayer::tackle(CommandBuffer& commands) {
-    if (game().mode != PlayMode::PlayOn || world().selfKickable()) return false;
+    // A tackle is a touch too: not by the player who restarted play (free_kick_fault).
+    if (game().mode != PlayMode::PlayOn || world().selfKickable() || restartLock()) return false;
     const double prob = TackleToward::probability(world());
     if (prob <= 0.0) return false;
     const BallObject& ball = world().ball();
@@ -633,7 +637,8 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
             }
         }
     }
-    if (!taker) return false;
+    // Our kick taken and nobody else has played it: not ours to chase (free_kick_fault).
+    if (!taker || restartLock()) return false;
     if (!world().selfKickable()) {
         GoToOptions o;
         o.tolerance = 0.5;

@@ -66,7 +66,6 @@ class SamplePlayer final : public PlayerAgent {
     bool ourSetPlay() const;
     bool theirSetPlay() const;
     bool restartLock();
-    int teammatesNearerToBall() const;
     double nearestOpponentToBall() const;
 
     Strategy strategy_;
