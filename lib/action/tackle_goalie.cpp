@@ -31,9 +31,7 @@ bool GoalieCatch::execute(const WorldModel& world, CommandBuffer& commands) cons
     const BallObject& ball = world.ball();
     if (!self.goalie || self.catch_ban > 0 || !ball.known()) return false;
     if (world.game().mode != PlayMode::PlayOn) return false;
-    const bool in_area = ball.pos.x < -ServerParam::PENALTY_AREA_X &&
-                         std::fabs(ball.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH;
-    if (!in_area) return false;
+    if (!ServerParam::inOurPenaltyArea(ball.pos.x, ball.pos.y)) return false;
     const CatchModel cm(world.game().server_param, selfPlayerType(world));
     const AngleDeg body(self.body);
     const double dir = cm.dirToward(self.pos, body, ball.pos);
@@ -85,7 +83,7 @@ bool GoalieMove::execute(const WorldModel& world, CommandBuffer& commands) const
 }
 
 std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, double reach,
-                                                  int horizon) {
+                                                 int horizon) {
     const PlayerModel& pm = ctx.player();
     const BallModel& bm = ctx.ballModel();
     std::vector<Vector2D> path;  // ball at cycles 1..n, until it crosses the goal line
@@ -96,8 +94,7 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
         path.push_back(b.pos);
     }
     if (path.empty()) return std::nullopt;
-    auto firstWithin = [&](const std::function<PlayerState(const PlayerState&)>& step,
-                           double r) {
+    auto firstWithin = [&](const std::function<PlayerState(const PlayerState&)>& step, double r) {
         PlayerState s = ctx.self();
         for (std::size_t k = 0; k < path.size(); ++k) {
             s = step(s);

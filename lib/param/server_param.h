@@ -6,6 +6,7 @@
 // server sends them (alphabetical).
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -40,6 +41,11 @@ struct ServerParam {
     // x of the penalty-area line on the right (positive) side.
     static constexpr double PENALTY_AREA_X = PITCH_HALF_LENGTH - PENALTY_AREA_LENGTH;
     static constexpr double GOAL_AREA_X = PITCH_HALF_LENGTH - GOAL_AREA_LENGTH;
+    // Inside our penalty area (team frame: our goal at x = -PITCH_HALF_LENGTH), the area
+    // grown by `margin` on its open sides.
+    static bool inOurPenaltyArea(double x, double y, double margin = 0.0) {
+        return x < -PENALTY_AREA_X + margin && std::fabs(y) < PENALTY_AREA_HALF_WIDTH + margin;
+    }
 
     // ---- Parameters sent by the server (rcssserver 19 defaults). ----
     double audio_cut_dist = 50.0;

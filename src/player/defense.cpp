@@ -106,24 +106,6 @@ TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
     return best;
 }
 
-std::optional<Vector2D> markSpot(const WorldModel& wm, const Vector2D& home, double radius) {
-    const Vector2D goal(-ServerParam::PITCH_HALF_LENGTH, 0.0);
-    const PlayerObject* target = nullptr;
-    double best = radius;
-    for (const PlayerObject* o : wm.opponents()) {
-        if (o->pos_count > 5 || o->goalie) continue;
-        const double d = o->pos.dist(home);
-        if (d < best) {
-            best = d;
-            target = o;
-        }
-    }
-    if (!target) return std::nullopt;
-    // Between him and our goal, a step and a half away: first to a pass toward goal.
-    const Vector2D to_goal = goal - target->pos;
-    return target->pos + to_goal * (1.5 / std::max(1.5, to_goal.r()));
-}
-
 std::vector<std::pair<int, int>> assignMarkers(const std::vector<MarkCandidate>& markers,
                                                const std::vector<Vector2D>& opponents) {
     const Vector2D goal(-ServerParam::PITCH_HALF_LENGTH, 0.0);

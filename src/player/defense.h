@@ -42,9 +42,9 @@ std::vector<Blocker> fieldBlockers(const WorldModel& wm);
 // (tackle_cycles) and does not count. `accel(dir)` is the tackle's acceleration for a
 // direction relative to the body. Players: positions with a top speed of ~1 m/cycle.
 struct TackleChoice {
-    double dir = 0.0;        // relative to the body, degrees
+    double dir = 0.0;  // relative to the body, degrees
     bool to_teammate = false;
-    Vector2D end;            // where the ball is after kTackleLookahead cycles
+    Vector2D end;  // where the ball is after kTackleLookahead cycles
 };
 constexpr int kTackleLookahead = 20;
 TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
@@ -52,9 +52,6 @@ TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
                                    const std::function<Vector2D(double)>& accel,
                                    const std::vector<Vector2D>& teammates,
                                    const std::vector<Vector2D>& opponents);
-
-// Marking: the spot goal-side of the opponent nearest to `home` (within `radius`), or nothing.
-std::optional<Vector2D> markSpot(const WorldModel& wm, const Vector2D& home, double radius = 10.0);
 
 // Team marking while they have the ball. Every player computes the same assignment from the
 // formation homes (not from where teammates happen to stand), so one marker goes to each

@@ -8,11 +8,11 @@
 #include "chain_action/state_builder.h"
 #include "comm/say_codec.h"
 #include "defense.h"
-#include "unmark.h"
 #include "geom/angle_deg.h"
 #include "physics/catch_model.h"
 #include "physics/tackle_model.h"
 #include "protocol/command.h"
+#include "unmark.h"
 
 namespace ss2d {
 
@@ -68,9 +68,16 @@ void SamplePlayer::lookAtBall(CommandBuffer& commands) {
     NeckBallAndPlayers().execute(world(), commands);
 }
 
-bool SamplePlayer::isDefender() const {
-    const std::string& role = strategy_.role(game().unum);
+bool SamplePlayer::isDefenderRole(const std::string& role) {
     return role == "CB" || role == "SB" || role == "DH";
+}
+
+bool SamplePlayer::isDefender() const {
+    return isDefenderRole(strategy_.role(game().unum));
+}
+
+int SamplePlayer::unumOf(const InterceptResult& r) const {
+    return world().players()[static_cast<std::size_t>(r.id)].unum;
 }
 
 double SamplePlayer::positioningPower(const Vector2D& target) {
@@ -95,7 +102,8 @@ double SamplePlayer::positioningPower(const Vector2D& target) {
     const double dist = self.pos.dist(target);
     if (recovering_) return std::max(0.0, inc - 20.0);
     if (dist < 2.0) return std::min(inc, sp.max_dash_power);
-    if (!their_ball && ball.pos.x > self.pos.x + 25.0) return std::min(inc * 1.1, sp.max_dash_power);
+    if (!their_ball && ball.pos.x > self.pos.x + 25.0)
+        return std::min(inc * 1.1, sp.max_dash_power);
     return std::min(inc * (their_ball && defender ? 1.4 : 1.0), sp.max_dash_power);
 }
 
@@ -106,7 +114,8 @@ void SamplePlayer::goTo(const Vector2D& target, double tolerance, double power,
     o.max_power = power;
     // A back dash costs twice the stamina (the server charges -2 x power): only for a short
     // step or when it is worth it (sprinting), never for a long jog backward.
-    o.back_dash = power >= game().server_param.max_dash_power || world().self().pos.dist(target) < 5.0;
+    o.back_dash =
+        power >= game().server_param.max_dash_power || world().self().pos.dist(target) < 5.0;
     if (GoToPoint(target, o).execute(world(), commands)) return;
     // Arrived: face the ball only when the neck alone cannot keep it in view.
     if (world().ball().known()) {
@@ -193,7 +202,8 @@ bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands, int 
             // planner expected of that one kick.
             const bool full_shot = a.kind == chain::Kind::Shoot && max_kicks > 1;
             kick.speed = full_shot ? 3.0 : a.first_speed;
-            kick.max_kicks = set_play ? 1 : std::min(max_kicks, a.kind == chain::Kind::Shoot ? 2 : 3);
+            kick.max_kicks =
+                set_play ? 1 : std::min(max_kicks, a.kind == chain::Kind::Shoot ? 2 : 3);
             return kick.execute(world(), commands);
         }
         case chain::Kind::Dribble: {
@@ -243,12 +253,11 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     }
     if (!result.path.empty()) {
         const chain::Action& first = result.path.front();
-        debugLog().text(DebugLog::kActionChain, "chain " + chain::kindName(first.kind) + " to " +
-                                                    std::to_string(first.to) + " value " +
-                                                    std::to_string(result.value) + " nodes " +
-                                                    std::to_string(result.nodes) + " work " +
-                                                    std::to_string(result.work) + " ms " +
-                                                    std::to_string(result.elapsed_ms));
+        debugLog().text(DebugLog::kActionChain,
+                        "chain " + chain::kindName(first.kind) + " to " + std::to_string(first.to) +
+                            " value " + std::to_string(result.value) + " nodes " +
+                            std::to_string(result.nodes) + " work " + std::to_string(result.work) +
+                            " ms " + std::to_string(result.elapsed_ms));
         debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
                         first.target.x, first.target.y, "red");
         // From our own third a risky pass is a gift: only a clearly safe one, else clear.
@@ -258,9 +267,8 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
         // dash before it has (free_kick_fault), and nobody else may play it there.
         const bool goal_kick =
             game().mode == PlayMode::GoalKickLeft || game().mode == PlayMode::GoalKickRight;
-        const bool stays_in_area = goal_kick &&
-                                   first.target.x < -ServerParam::PENALTY_AREA_X + 1.0 &&
-                                   std::fabs(first.target.y) < ServerParam::PENALTY_AREA_HALF_WIDTH + 1.0;
+        const bool stays_in_area =
+            goal_kick && ServerParam::inOurPenaltyArea(first.target.x, first.target.y, 1.0);
         if (risky || stays_in_area) {
             if (ClearBall().execute(world(), commands)) {
                 if (set_play) set_play_kick_cycle_ = game().time.cycle;
@@ -268,10 +276,9 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
             }
         } else if (execute(first, commands)) {
             if (set_play) set_play_kick_cycle_ = game().time.cycle;
-            const bool kick = first.kind == chain::Kind::Pass ||
-                              first.kind == chain::Kind::LeadPass ||
-                              first.kind == chain::Kind::ThroughPass ||
-                              first.kind == chain::Kind::Shoot;
+            const bool kick =
+                first.kind == chain::Kind::Pass || first.kind == chain::Kind::LeadPass ||
+                first.kind == chain::Kind::ThroughPass || first.kind == chain::Kind::Shoot;
             if (kick && !set_play) committed_ = Commitment{first, game().time.cycle, 2};
             if (first.to != 0 && first.to != game().unum) {
                 announced_pass_ = comm::PassItem{first.to, first.target};
@@ -426,7 +433,7 @@ bool SamplePlayer::tackle(CommandBuffer& commands) {
     return true;
 }
 
-Vector2D SamplePlayer::defensivePosition(const Vector2D& home, bool mark) const {
+Vector2D SamplePlayer::defensivePosition(const Vector2D& home) const {
     // The back line stays goal-side of every attacker near its lane, so a ball played
     // behind it finds a defender first; never above the formation's line, and never down on
     // the goal line for an attacker out by the byline (that one is marked from inside).
@@ -443,10 +450,6 @@ Vector2D SamplePlayer::defensivePosition(const Vector2D& home, bool mark) const 
     if (ball.pos.x > -ServerParam::PENALTY_AREA_X) {
         target.x = std::max(std::min(target.x, ball.pos.x - 2.0), kDeepestLine);
     }
-    if (!mark) return target;
-    if (const auto spot = markSpot(world(), target, 6.0)) {
-        target = Vector2D(std::min(spot->x, target.x + 1.0), spot->y);
-    }
     return target;
 }
 
@@ -456,7 +459,7 @@ Vector2D SamplePlayer::unmarkedPosition(const Vector2D& home) {
         last_unmark_.reset();
         return home;
     }
-    const int holder = world().players()[static_cast<std::size_t>(mate->id)].unum;
+    const int holder = unumOf(*mate);
     if (holder <= 0 || holder == game().unum) return home;
     chain::State s = chain::rootState(world());
     s.holder = holder;
@@ -478,14 +481,12 @@ std::optional<Vector2D> SamplePlayer::markTarget() const {
     int presser = game().unum;
     const InterceptResult* mate = world().fastestTeammate();
     if (mate && mate->cycle < world().selfInterceptCycle()) {
-        presser = world().players()[static_cast<std::size_t>(mate->id)].unum;
+        presser = unumOf(*mate);
     }
     std::vector<MarkCandidate> markers;
     for (int u = 2; u <= 11; ++u) {
         const std::string& role = strategy_.role(u);
-        const double range = role == "CB" || role == "SB" || role == "DH" ? 15.0
-                             : role == "OH"                               ? 10.0
-                                                                          : 0.0;
+        const double range = isDefenderRole(role) ? 15.0 : role == "OH" ? 10.0 : 0.0;
         if (range <= 0.0 || u == presser) continue;
         markers.push_back({u, strategy_.homePosition(world(), u), range});
     }
@@ -548,9 +549,8 @@ void SamplePlayer::playPenalty(CommandBuffer& commands) {
         if (taken && ball.known()) {
             // A catch outside the penalty area is a foul (a goal for them): there the ball
             // is kicked away instead, which the rules allow the goalie.
-            const bool in_area =
-                std::fabs(ball.pos.x - gx) < ServerParam::PENALTY_AREA_LENGTH &&
-                std::fabs(ball.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH;
+            const bool in_area = std::fabs(ball.pos.x - gx) < ServerParam::PENALTY_AREA_LENGTH &&
+                                 std::fabs(ball.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH;
             const double dir = cm.dirToward(self.pos, AngleDeg(self.body), ball.pos);
             if (in_area && self.catch_ban == 0 &&
                 cm.probability(self.pos, AngleDeg(self.body), dir, ball.pos) >= 0.8) {
@@ -624,8 +624,7 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
     const bool goalie_restart =
         m == PlayMode::GoalKickLeft || m == PlayMode::GoalKickRight ||
         ((m == PlayMode::FreeKickLeft || m == PlayMode::FreeKickRight) && !handed_over &&
-         world().ball().pos.x < -ServerParam::PENALTY_AREA_X &&
-         std::fabs(world().ball().pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH);
+         ServerParam::inOurPenaltyArea(world().ball().pos.x, world().ball().pos.y));
     bool taker = goalie_restart ? goalie() : !goalie();
     if (taker && !goalie_restart) {
         const double mine = world().ball().dist_from_self;
@@ -646,9 +645,12 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
         return true;
     }
     const bool kick_off = m == PlayMode::KickOffLeft || m == PlayMode::KickOffRight;
-    int mates_seen = 0;
-    for (const PlayerObject* p : world().teammates()) mates_seen += p->pos_count <= 3 ? 1 : 0;
-    const bool look_back = kick_off && mates_seen < 3 && game().time.cycle - mode_since_ < 40;
+    auto matesSeen = [&] {
+        int n = 0;
+        for (const PlayerObject* p : world().teammates()) n += p->pos_count <= 3 ? 1 : 0;
+        return n;
+    };
+    const bool look_back = kick_off && game().time.cycle - mode_since_ < 40 && matesSeen() < 3;
     if (look_back || (!kick_off && game().time.cycle - mode_since_ < 15)) {
         // Give the others time to take their places; face the opponent goal meanwhile. At
         // the kick-off everyone of ours is behind: face them, or nobody is there to pass to
@@ -662,8 +664,7 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
 
 void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     const BallObject& ball = world().ball();
-    const bool in_our_area = std::fabs(ball.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH &&
-                             ball.pos.x < -ServerParam::PENALTY_AREA_X;
+    const bool in_our_area = ServerParam::inOurPenaltyArea(ball.pos.x, ball.pos.y);
     // Back-pass rule: a ball a teammate kicked to us may not be caught (indirect free kick for
     // them); it is played with the feet like any field player's ball.
     const bool back_pass = last_touch_ours_ && game().server_param.back_passes;
@@ -685,7 +686,8 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     }
     // Stand on the line from the goal centre to the ball, a few metres out.
     GoalieMove move;
-    move.tolerance = ball.dist_from_self < 25.0 ? 0.5 : 1.0;  // near: every decimetre of angle counts
+    move.tolerance =
+        ball.dist_from_self < 25.0 ? 0.5 : 1.0;  // near: every decimetre of angle counts
     move.max_power = 80.0;
     move.execute(world(), commands);
 }
@@ -766,12 +768,14 @@ void SamplePlayer::decideFieldPlayer(CommandBuffer& commands) {
             return;
         }
     }
-    Vector2D target = their_ball || isDefender() ? homePosition() : unmarkedPosition(homePosition());
+    Vector2D target =
+        their_ball || isDefender() ? homePosition() : unmarkedPosition(homePosition());
     // Defenders stay goal-side of the attackers near their lane even while we attack: the
     // ball lost upfield is otherwise played behind them.
-    if (isDefender()) target = defensivePosition(target, false);
+    if (isDefender()) target = defensivePosition(target);
     // Never wait in an offside position: a pass to us there is a free kick for them.
-    if (!their_ball) target.x = std::min(target.x, std::max(world().offsideLineX() - 0.8, ball.pos.x));
+    if (!their_ball)
+        target.x = std::min(target.x, std::max(world().offsideLineX() - 0.8, ball.pos.x));
     const double power = positioningPower(target);
     debugLog().text(DebugLog::kAction, "position " + std::to_string(target.x) + " " +
                                            std::to_string(target.y) + " power " +

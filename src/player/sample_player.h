@@ -28,7 +28,10 @@ class SamplePlayer final : public PlayerAgent {
   private:
     bool goalie() const { return config().goalie; }
     // Back line and holding midfield (CB, SB, DH): they keep goal-side.
+    static bool isDefenderRole(const std::string& role);
     bool isDefender() const;
+    // The uniform number of an intercept table entry's player (0 when unknown).
+    int unumOf(const InterceptResult& r) const;
     // Where the formation of the situation puts us, for the ball's position.
     Vector2D homePosition() const { return strategy_.homePosition(world(), game().unum); }
     // The ball holder's plan: the chain-action search, its first action executed by the skills.
@@ -48,9 +51,9 @@ class SamplePlayer final : public PlayerAgent {
     double positioningPower(const Vector2D& target);
     // Tackle the ball away from an opponent when the success probability is high enough.
     bool tackle(CommandBuffer& commands);
-    // Defenders: the home position pulled goal-side of the attackers near it (and, with
-    // `mark`, onto the nearest attacker's goal side).
-    Vector2D defensivePosition(const Vector2D& home, bool mark) const;
+    // Defenders: the home position pulled goal-side of the attackers near it (marking is
+    // markTarget()'s).
+    Vector2D defensivePosition(const Vector2D& home) const;
     // Their ball: the spot of the opponent this player marks in the team's assignment, if any.
     std::optional<Vector2D> markTarget() const;
     // Our ball, off the ball: a spot near home the holder can pass to (unmark.h), or home.
@@ -85,7 +88,7 @@ class SamplePlayer final : public PlayerAgent {
     PlayMode last_penalty_setup_ = PlayMode::PlayOn;
     // Whether a teammate (not self) played the ball last (the goalie's back-pass rule).
     bool last_touch_ours_ = false;
-    void trackLastTouch();       // stamina policy: jog until the tank refills
+    void trackLastTouch();
     static constexpr int kSetPlayHandOver = 40;  // see takeSetPlay()
     // Behind this x the ball is passed or cleared, never dribbled (see playTheBall()).
     static constexpr double kDefensiveZoneX = -30.0;

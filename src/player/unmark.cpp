@@ -36,8 +36,8 @@ std::optional<UnmarkSpot> unmarkSpot(const chain::State& s, const chain::Context
         if (margin < 1) continue;
         // Upfield and toward their goal, a safe margin (up to 4 cycles counts), not far to run.
         const double run = ctx.reachCycles(*self, p);
-        const double score = 0.4 * (p.x - home.x) + 1.5 * std::min(margin, 4) -
-                             0.3 * p.dist(home) - 0.2 * run +
+        const double score = 0.4 * (p.x - home.x) + 1.5 * std::min(margin, 4) - 0.3 * p.dist(home) -
+                             0.2 * run +
                              (o.previous && p.dist(*o.previous) < 0.5 ? o.keep_bonus : 0.0);
         if (!best || score > best->score) best = UnmarkSpot{p, margin, score};
     }

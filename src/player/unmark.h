@@ -15,7 +15,7 @@ struct UnmarkOptions {
     double max_from_home = 7.0;  // the furthest spot from the formation home
     double min_pass = 5.0;       // shorter passes are not worth a run
     double max_pass = 35.0;
-    int directions = 8;          // spots on rings of 3.5 and 7 m around home
+    int directions = 8;  // spots on rings of 3.5 and 7 m around home
     // Last cycle's spot: kept unless another is clearly better (no dithering between two).
     std::optional<Vector2D> previous;
     double keep_bonus = 1.0;

@@ -204,5 +204,16 @@ TEST(ServerParamTest, DerivedValues) {
     EXPECT_DOUBLE_EQ(sp.goalHalfWidth(), 10.0);
 }
 
+TEST(ServerParamTest, OurPenaltyAreaIsTheManualsBox) {
+    // 16.5 m deep from our goal line (x = -52.5), 40.32 m wide: the line at x = -36, |y| < 20.16.
+    EXPECT_TRUE(ServerParam::inOurPenaltyArea(-40.0, 20.0));
+    EXPECT_FALSE(ServerParam::inOurPenaltyArea(-40.0, -20.3));
+    EXPECT_FALSE(ServerParam::inOurPenaltyArea(-35.9, 0.0));
+    EXPECT_FALSE(ServerParam::inOurPenaltyArea(40.0, 0.0));  // their area
+    // Grown by a margin on its open sides.
+    EXPECT_TRUE(ServerParam::inOurPenaltyArea(-35.5, -20.9, 1.0));
+    EXPECT_FALSE(ServerParam::inOurPenaltyArea(-34.9, 0.0, 1.0));
+}
+
 }  // namespace
 }  // namespace ss2d

@@ -33,7 +33,9 @@ TEST(PlanBlock, NobodyFastEnoughMeansNoPlan) {
 }
 
 // A tackle of 2.0 toward any absolute direction (the body faces +x, no angle loss).
-Vector2D flatTackle(double d) { return Vector2D::polar2vector(2.0, AngleDeg(d)); }
+Vector2D flatTackle(double d) {
+    return Vector2D::polar2vector(2.0, AngleDeg(d));
+}
 
 TEST(TackleDirection, TheBallGoesToTheTeammateWhoGetsItFirst) {
     const ServerParam sp;
@@ -51,8 +53,7 @@ TEST(TackleDirection, TheBallGoesToTheTeammateWhoGetsItFirst) {
 TEST(TackleDirection, WithNobodyOfOursAroundItIsKeptAwayFromThem) {
     const ServerParam sp;
     // One opponent 8 m ahead: straight at him is the worst choice.
-    const auto c =
-        chooseTackleDirection(sp, {0.0, 0.0}, {0.0, 0.0}, flatTackle, {}, {{8.0, 0.0}});
+    const auto c = chooseTackleDirection(sp, {0.0, 0.0}, {0.0, 0.0}, flatTackle, {}, {{8.0, 0.0}});
     EXPECT_FALSE(c.to_teammate);
     EXPECT_GT(std::fabs(c.dir), 45.0);
     // Near our own goal the ball is never sent into it.
@@ -85,7 +86,7 @@ TEST(MarkPoint, BetweenTheAttackerAndTheGoalCentreNotOnTheGoalLine) {
     const Vector2D opp(-50.0, -16.0);
     const Vector2D ball(-48.0, -28.0);
     const Vector2D m = markPoint(opp, ball);
-    EXPECT_GT(m.y, opp.y);                      // toward y = 0
+    EXPECT_GT(m.y, opp.y);  // toward y = 0
     EXPECT_LT(m.dist(Vector2D(-52.5, 0.0)), opp.dist(Vector2D(-52.5, 0.0)));
     EXPECT_NEAR(m.dist(opp), 0.1 * opp.dist(ball), 1e-9);  // 0.1 x the ball distance
     // A far ball: looser, at most 3 m; a near one: 1 m.
