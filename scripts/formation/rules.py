@@ -39,6 +39,15 @@ LAYOUT = {
 }
 
 
+# Near our goal (ball x below -GUARD_FROM, fully at -GUARD_FROM - GUARD_SPAN) these follow the
+# ball sideways by GUARD_SHIFT of its y instead of the shape's shift, and close up by
+# GUARD_NARROW.
+GUARDS = (2, 3, 4, 5, 6)
+GUARD_FROM = 20.0
+GUARD_SPAN = 22.0
+GUARD_SHIFT = {2: 0.25, 3: 0.25, 4: 0.35, 5: 0.35, 6: 0.2}
+GUARD_NARROW = 0.3
+
 FORWARDS = (9, 10, 11)
 FORWARD_OUTLET_AHEAD = 12.0  # defending: forwards this far ahead of the ball ...
 FORWARD_OUTLET_MIN_X = -5.0  # ... and never deeper than this
@@ -63,12 +72,13 @@ class Shape:
     # Their set play: the whole block stays this far behind the ball (depth compressed down to
     # 10 m first), so nobody's home is inside the clear circle and nobody circles the ball.
     behind_ball: float = 0.0
+    guard: bool = False  # defending near our goal, GUARDS hold the goal mouth (block())
 
 
 OFFENSE = Shape(line_k=0.6, line_c=-6.0, line_gap=3.0, line_lo=-44.0, line_hi=22.0,
                 depth=36.0, width=1.0, shift=0.4, attacking=True)
 DEFENSE = Shape(line_k=0.55, line_c=-12.0, line_gap=5.0, line_lo=-47.0, line_hi=0.0,
-                depth=26.0, width=0.75, shift=0.55, attacking=False)
+                depth=26.0, width=0.75, shift=0.55, attacking=False, guard=True)
 
 
 def front_cap(bx, attacking):
@@ -118,13 +128,22 @@ def block(ball, sh):
     # Attacking deep, the side forwards come inside towards the goal.
     narrow = clamp((bx - 25.0) / 27.5, 0.0, 1.0) if sh.attacking else 0.0
     pos = {GOALIE: goalie_position(ball, sh.attacking)}
+    # Defending near our goal, the back four and the defensive half hold the goal mouth and
+    # the edge of the area instead of following the ball out wide: the cut-back from the
+    # byline to the penalty spot is where the goals come from.
+    guarding = sh.guard and not sh.attacking
+    guard = clamp((-bx - GUARD_FROM) / GUARD_SPAN, 0.0, 1.0) if guarding else 0.0
     for u, (fx, fy) in LAYOUT.items():
         w = sh.width * (1.0 - 0.35 * narrow if u in (9, 10) else 1.0)
+        shift = sh.shift
+        if u in GUARDS:
+            shift = sh.shift + (GUARD_SHIFT[u] - sh.shift) * guard
+            w *= 1.0 - GUARD_NARROW * guard
         ucap = cap
         if not sh.attacking and sh.behind_ball == 0.0 and u in FORWARDS:
             # Defending, the forwards stay up as the outlet for a counter.
             ucap = max(bx + FORWARD_OUTLET_AHEAD, FORWARD_OUTLET_MIN_X)
-        pos[u] = clamp_field((min(line + fx * depth, ucap), sh.shift * by + fy * w))
+        pos[u] = clamp_field((min(line + fx * depth, ucap), shift * by + fy * w))
     return pos
 
 
@@ -243,7 +262,8 @@ FREEKICK_OUR = OFFENSE
 # An indirect free kick cannot score directly: the block stands 3 m higher for the pass.
 INDIRECT_OUR = replace(OFFENSE, line_c=OFFENSE.line_c + 3.0)
 # Wider than open play: ten players around a 10 m circle need the room.
-SETPLAY_DEF = replace(DEFENSE, shift=0.6, width=0.9, behind_ball=CLEAR_DISTANCE + 0.5)
+SETPLAY_DEF = replace(DEFENSE, shift=0.6, width=0.9, behind_ball=CLEAR_DISTANCE + 0.5,
+                      guard=False)
 INDIRECT_DEF = replace(SETPLAY_DEF, line_c=DEFENSE.line_c + 2.0)
 
 

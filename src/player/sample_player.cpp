@@ -229,7 +229,15 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     const bool set_play = game().mode != PlayMode::PlayOn;
     // A kick sequence under way (a pass that needs two or three kicks) is finished as planned:
     // planning again between the kicks would pull the ball toward another target each time.
-    if (committed_ && committed_->cycle + 1 == game().time.cycle && committed_->kicks_left > 0) {
+    // A dribble is kept for its turn and kick too: planned afresh each cycle, it flips between
+    // directions (each needing a turn first) and the ball never moves; unless pressed (then
+    // the search decides) or there already.
+    const bool dribble_done =
+        committed_ && committed_->action.kind == chain::Kind::Dribble &&
+        (chain::oneKickPressed(world()) ||
+         committed_->action.target.dist(world().ball().pos) < 1.5);
+    if (committed_ && !dribble_done && committed_->cycle + 1 == game().time.cycle &&
+        committed_->kicks_left > 0) {
         const chain::Action a = committed_->action;
         committed_->cycle = game().time.cycle;
         const int allowed = committed_->kicks_left--;
@@ -280,6 +288,8 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
                 first.kind == chain::Kind::Pass || first.kind == chain::Kind::LeadPass ||
                 first.kind == chain::Kind::ThroughPass || first.kind == chain::Kind::Shoot;
             if (kick && !set_play) committed_ = Commitment{first, game().time.cycle, 2};
+            if (first.kind == chain::Kind::Dribble && !set_play)
+                committed_ = Commitment{first, game().time.cycle, 2};
             if (first.to != 0 && first.to != game().unum) {
                 announced_pass_ = comm::PassItem{first.to, first.target};
             }
@@ -317,6 +327,22 @@ void SamplePlayer::decide(CommandBuffer& commands) {
                                           std::to_string(self.body) + " ball " +
                                           std::to_string(world().ball().pos.x) + " " +
                                           std::to_string(world().ball().pos.y));
+    if (debugLog().enabled(DebugLog::kWorld)) {
+        const BallObject& b = world().ball();
+        const InterceptResult* m = world().fastestTeammate();
+        const InterceptResult* o = world().fastestOpponent();
+        auto who = [&](const InterceptResult* r) {
+            if (!r) return std::string("-");
+            const PlayerObject& p = world().players()[static_cast<std::size_t>(r->id)];
+            return std::to_string(p.unum) + "@" + std::to_string(r->cycle) + "/pc" +
+                   std::to_string(p.pos_count);
+        };
+        debugLog().text(DebugLog::kWorld,
+                        "icpt self " + std::to_string(world().selfInterceptCycle()) + " mate " +
+                            who(m) + " opp " + who(o) + " bvel " + std::to_string(b.vel.x) +
+                            " " + std::to_string(b.vel.y) + " bpc " +
+                            std::to_string(b.pos_count) + " bvc " + std::to_string(b.vel_count));
+    }
     if (!world().ball().known() || world().ball().pos_count > 5) {
         scan(commands);
         return;
@@ -678,6 +704,17 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     if (!back_pass && in_our_area && goalieInterceptShot(commands)) return;
     if (game().mode == PlayMode::PlayOn && in_our_area && ball.dist_from_self < 8.0) {
         if (playTheBall(commands)) return;
+    }
+    // Out to a loose ball in the area only when he gets there first of us, or when they
+    // would beat our fastest field player to it and he would not be late: a goalie who
+    // follows his own pass out leaves an empty goal behind the defender who lost it.
+    const int mine = world().selfInterceptCycle();
+    const InterceptResult* mate = world().fastestTeammate();
+    const InterceptResult* opp = world().fastestOpponent();
+    const bool goalie_first = !mate || mine < mate->cycle;
+    const bool rescue = mate && opp && opp->cycle < mate->cycle && mine <= opp->cycle;
+    if (game().mode == PlayMode::PlayOn && in_our_area && ball.dist_from_self < 8.0 &&
+        mine < InterceptTable::kHorizon && (goalie_first || rescue)) {
         InterceptOptions o;
         o.catch_area = !back_pass;
         if (Intercept(o).execute(world(), commands)) return;
