@@ -5,6 +5,10 @@
 #   scripts/match.sh --opponent START_SCRIPT --games N [-j J] [--out DIR]
 #                    [--server-opt OPT]... [--seed S] [options]
 #   scripts/match.sh report DIR        re-make the table, CSV and PNG of a finished run
+#   scripts/match.sh analyze DIR|RCG... [--team NAME] [--shots] [--csv FILE]
+#                                      goals, shots (and how each ended), the ball's share
+#                                      of play in each third, kicks and tackles per game
+#   scripts/match.sh snapshot RCG OUT.png CYCLE...   the field at those cycles, as a PNG
 #
 # Each game runs a server in synch + auto mode and both teams, each process in its own
 # session; sides alternate (odd games: we are left). A game whose team does not connect

@@ -15,7 +15,7 @@ import time
 import uuid
 from typing import List, Optional
 
-from . import report
+from . import analysis, report
 from .game import DEFAULT_TEAM_ARGS, GameSpec, play_game
 from .procs import sweep, udp_ports_free
 
@@ -348,8 +348,67 @@ def cmd_report(argv: List[str]) -> int:
     return 0
 
 
+ANALYSIS_COLUMNS = ("goals_for", "goals_against", "shots_for", "shots_against", "own_third",
+                    "their_third", "kicks", "tackles", "opp_tackles")
+
+
+def cmd_analyze(argv: List[str]) -> int:
+    """A line of numbers per game log (for the team --team names), the mean, and a CSV."""
+    p = argparse.ArgumentParser(prog="match.sh analyze")
+    p.add_argument("paths", nargs="+", help="game logs (.rcg[.gz]) or match run directories")
+    p.add_argument("--team", default="ss2d", help="whose numbers (default ss2d)")
+    p.add_argument("--csv", help="also write the table here")
+    p.add_argument("--shots", action="store_true", help="list every shot")
+    a = p.parse_args(argv)
+    try:
+        logs = analysis.game_logs(a.paths)
+        rows = []
+        for path in logs:
+            game = analysis.read_game(path)
+            side = analysis.side_of_team(game, a.team)
+            row = analysis.summary(game, side)
+            rows.append(row)
+            print("%s (%s): " % (path, side) + " ".join(
+                ("%s=%.3f" if isinstance(row[k], float) else "%s=%d") % (k, row[k])
+                for k in ANALYSIS_COLUMNS))
+            if a.shots:
+                for s in analysis.shots(game):
+                    print("  shot %d %s%d from (%.1f, %.1f) %.2f m/cycle, y at the line %.1f: %s"
+                          % (s.cycle, s.side, s.unum, s.x, s.y, s.speed, s.y_at_line,
+                             s.outcome))
+    except analysis.LogError as e:
+        _die(str(e))
+    print("mean of %d: " % len(rows) + " ".join(
+        "%s=%.3f" % (k, sum(r[k] for r in rows) / len(rows)) for k in ANALYSIS_COLUMNS))
+    if a.csv:
+        with open(a.csv, "w") as f:
+            f.write("log," + ",".join(ANALYSIS_COLUMNS) + "\n")
+            for path, r in zip(logs, rows):
+                f.write(path + "," + ",".join(str(r[k]) for k in ANALYSIS_COLUMNS) + "\n")
+    return 0
+
+
+def cmd_snapshot(argv: List[str]) -> int:
+    """The field at chosen cycles of a game log, as a PNG."""
+    p = argparse.ArgumentParser(prog="match.sh snapshot")
+    p.add_argument("rcg")
+    p.add_argument("out", help="PNG to write")
+    p.add_argument("cycles", nargs="+", type=int)
+    a = p.parse_args(argv)
+    try:
+        analysis.snapshot(analysis.read_game(a.rcg), a.cycles, a.out)
+    except analysis.LogError as e:
+        _die(str(e))
+    print("wrote %s" % a.out)
+    return 0
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] == "analyze":
+        return cmd_analyze(argv[1:])
+    if argv and argv[0] == "snapshot":
+        return cmd_snapshot(argv[1:])
     if argv and argv[0] == "game":
         return cmd_game(argv[1:])
     if argv and argv[0] == "report":

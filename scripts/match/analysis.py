@@ -1,0 +1,286 @@
+"""What happened in a game, from its text game log (.rcg v4-6): who touched the ball, the
+shots and how they ended, where the ball was; and pictures of chosen cycles.
+
+`scripts/match.sh analyze RUN_DIR|GAME.rcg... [--team NAME]` prints a line per game and the
+mean; `scripts/match.sh snapshot GAME.rcg OUT.png CYCLE...` draws the field at those cycles.
+Touches are read from the players' kick and tackle counters, so a kick the server rejected
+(ball out of reach) is not one; a catch is a touch by the goalie.
+"""
+
+import math
+import os
+import re
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence, Tuple
+
+from .logs import LogError, _open_text
+
+PITCH_HALF_LENGTH = 52.5
+GOAL_HALF_WIDTH = 7.01
+
+_SHOW = re.compile(r"^\(show (\d+) ")
+_BALL = re.compile(r"\(\(b\) (\S+) (\S+) (\S+) (\S+)\)")
+# ((side unum) type state x y vx vy body neck [pointto] (v ...) [(fp ...)] (s stamina ...)
+#  [(f ...)] (c kick dash turn catch move turn_neck view say tackle pointto attention))
+_PLAYER = re.compile(
+    r"\(\(([lr]) (\d+)\) (\d+) (\S+) (\S+) (\S+) (\S+) (\S+) (\S+) (\S+)[^(]*"
+    r"\(v [hl] \d+\)[^s]*\(s (\S+) [^)]*\)[^c]*"
+    r"\(c (\d+) (\d+) (\d+) (\d+) (\d+) (\d+) (\d+) (\d+) (\d+)")
+
+
+@dataclass
+class Player:
+    x: float
+    y: float
+    vx: float
+    vy: float
+    body: float
+    stamina: float
+    kick: int
+    catch: int
+    tackle: int
+    goalie: bool
+
+
+@dataclass
+class Frame:
+    cycle: int
+    mode: str
+    ball: Tuple[float, float, float, float]
+    players: Dict[Tuple[str, int], Player]
+
+
+@dataclass
+class Game:
+    frames: List[Frame]
+    modes: List[Tuple[int, str]]  # (cycle, play mode) changes
+    teams: Tuple[str, str] = ("", "")
+
+
+@dataclass
+class Touch:
+    cycle: int
+    side: str
+    unum: int
+    kind: str  # kick, tackle, catch
+    x: float
+    y: float
+
+
+@dataclass
+class Shot:
+    cycle: int
+    side: str  # who shot
+    unum: int
+    x: float
+    y: float
+    speed: float
+    y_at_line: float  # where the ball's path crosses the goal line
+    outcome: str  # goal, caught, saved (their touch), ours (a teammate's touch), out, ...
+
+
+def read_game(path: str) -> Game:
+    """The frames of a text .rcg (plain or gzip)."""
+    frames: List[Frame] = []
+    modes: List[Tuple[int, str]] = []
+    teams = ("", "")
+    mode = "before_kick_off"
+    with _open_text(path) as f:
+        for n, line in enumerate(f, 1):
+            if line.startswith("(playmode "):
+                parts = line.strip("()\n ").split()
+                if len(parts) != 3:
+                    raise LogError("%s:%d: bad playmode line" % (path, n))
+                mode = parts[2]
+                modes.append((int(parts[1]), mode))
+            elif line.startswith("(team "):
+                parts = line.strip("()\n ").split()
+                if len(parts) >= 4:
+                    teams = (parts[2], parts[3])
+            elif line.startswith("(show "):
+                m = _SHOW.match(line)
+                b = _BALL.search(line)
+                if not m or not b:
+                    raise LogError("%s:%d: bad show line" % (path, n))
+                players = {}
+                for p in _PLAYER.finditer(line):
+                    g = p.groups()
+                    players[(g[0], int(g[1]))] = Player(
+                        x=float(g[4]), y=float(g[5]), vx=float(g[6]), vy=float(g[7]),
+                        body=float(g[8]), stamina=float(g[10]), kick=int(g[11]),
+                        catch=int(g[14]), tackle=int(g[19]), goalie=bool(int(g[3], 16) & 0x8))
+                frames.append(Frame(int(m.group(1)), mode,
+                                    tuple(float(v) for v in b.groups()), players))
+    if not frames:
+        raise LogError("%s: no show lines (a text game log, version 4-6, is needed)" % path)
+    return Game(frames, modes, teams)
+
+
+def touches(game: Game) -> List[Touch]:
+    """Every kick, tackle and catch, at the cycle of the frame that shows its effect."""
+    out: List[Touch] = []
+    for prev, cur in zip(game.frames, game.frames[1:]):
+        for key, p in cur.players.items():
+            q = prev.players.get(key)
+            if q is None:
+                continue
+            for kind, now, before in (("kick", p.kick, q.kick), ("tackle", p.tackle, q.tackle),
+                                      ("catch", p.catch, q.catch)):
+                if now > before:
+                    out.append(Touch(cur.cycle, key[0], key[1], kind, prev.ball[0], prev.ball[1]))
+    return out
+
+
+def _goal_x(shooter_side: str) -> float:
+    """The x of the goal the side attacks (left attacks +x)."""
+    return PITCH_HALF_LENGTH if shooter_side == "l" else -PITCH_HALF_LENGTH
+
+
+def shots(game: Game, touch_list: Optional[List[Touch]] = None, min_speed: float = 1.5,
+          max_cycles: int = 40) -> List[Shot]:
+    """Kicks whose ball, at the speed it left the foot, heads between the posts within
+    `max_cycles` (ball decay 0.94); the outcome is the next touch or play mode after it."""
+    touch_list = touches(game) if touch_list is None else touch_list
+    by_cycle = {f.cycle: f for f in game.frames}
+    out: List[Shot] = []
+    for i, t in enumerate(touch_list):
+        if t.kind != "kick":
+            continue
+        f = by_cycle.get(t.cycle)
+        if f is None:
+            continue
+        x, y, vx, vy = f.ball
+        gx = _goal_x(t.side)
+        speed = math.hypot(vx, vy)
+        if speed < min_speed or (gx - x) * vx <= 0.0:
+            continue
+        # Distance to the line along the path; the ball covers v (1 - d^k) / (1 - d) in k.
+        along = (gx - x) / vx * speed
+        reach = speed * (1.0 - 0.94 ** max_cycles) / 0.06
+        if along > reach:
+            continue
+        y_line = y + vy / vx * (gx - x)
+        if abs(y_line) > GOAL_HALF_WIDTH + 0.5:
+            continue
+        out.append(Shot(t.cycle, t.side, t.unum, t.x, t.y, speed, y_line,
+                        _outcome(game, touch_list, i, t)))
+    return out
+
+
+def _outcome(game: Game, touch_list: List[Touch], i: int, t: Touch) -> str:
+    nxt = next((u for u in touch_list[i + 1:] if u.cycle > t.cycle), None)
+    mode = next(((c, m) for c, m in game.modes if c >= t.cycle and m != "play_on"), None)
+    if mode and (nxt is None or mode[0] <= nxt.cycle):
+        c, m = mode
+        if m == "goal_" + t.side:
+            return "goal"
+        if m.startswith("goal_kick") or m.startswith("corner_kick"):
+            return "out"
+        return m
+    if nxt is None:
+        return "none"
+    if nxt.side == t.side:
+        return "ours"
+    return "caught" if nxt.kind == "catch" else "saved"
+
+
+def summary(game: Game, side: str) -> Dict[str, float]:
+    """Numbers for `side` (l or r): goals, shots, share of play_on with the ball in its own
+    third and in the opponent's, touches and tackles."""
+    other = "r" if side == "l" else "l"
+    ts = touches(game)
+    sh = shots(game, ts)
+    sign = 1.0 if side == "l" else -1.0  # x toward the opponent goal
+    play = [f for f in game.frames if f.mode == "play_on"]
+    n = max(1, len(play))
+    own = sum(1 for f in play if sign * f.ball[0] < -PITCH_HALF_LENGTH / 3.0)
+    theirs = sum(1 for f in play if sign * f.ball[0] > PITCH_HALF_LENGTH / 3.0)
+    goals = {s: sum(1 for _, m in game.modes if m == "goal_" + s) for s in "lr"}
+    return {
+        "goals_for": goals[side],
+        "goals_against": goals[other],
+        "shots_for": sum(1 for s in sh if s.side == side),
+        "shots_against": sum(1 for s in sh if s.side == other),
+        "own_third": own / n,
+        "their_third": theirs / n,
+        "kicks": sum(1 for t in ts if t.side == side and t.kind == "kick"),
+        "tackles": sum(1 for t in ts if t.side == side and t.kind == "tackle"),
+        "opp_tackles": sum(1 for t in ts if t.side == other and t.kind == "tackle"),
+    }
+
+
+def side_of_team(game: Game, team: str) -> str:
+    if game.teams[0] == team:
+        return "l"
+    if game.teams[1] == team:
+        return "r"
+    raise LogError("team %r is not in this game (%s vs %s)" % (team, *game.teams))
+
+
+def snapshot(game: Game, cycles: Sequence[int], out: str) -> None:
+    """Draw the field at each cycle (a grid, three a row): players with their numbers and
+    facing, the ball with its next three cycles of velocity."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    by_cycle: Dict[int, Frame] = {}
+    for f in game.frames:
+        by_cycle.setdefault(f.cycle, f)
+    missing = [c for c in cycles if c not in by_cycle]
+    if missing:
+        raise LogError("no frame at cycle(s) %s" % ", ".join(map(str, missing)))
+    cols = min(3, len(cycles))
+    rows = (len(cycles) + cols - 1) // cols
+    fig, axs = plt.subplots(rows, cols, figsize=(6.5 * cols, 4.4 * rows), squeeze=False)
+    for ax in axs.flat[len(cycles):]:
+        ax.axis("off")
+    colors = {"l": "tab:blue", "r": "tab:red"}
+    for ax, c in zip(axs.flat, cycles):
+        f = by_cycle[c]
+        ax.set_xlim(-55, 55)
+        ax.set_ylim(36, -36)  # y grows downward on the server's field
+        ax.set_aspect("equal")
+        ax.plot([-52.5, 52.5, 52.5, -52.5, -52.5], [-34, -34, 34, 34, -34], "g-", lw=0.8)
+        ax.plot([0, 0], [-34, 34], "g-", lw=0.5)
+        for s in (-1, 1):
+            ax.plot([s * 52.5, s * 36, s * 36, s * 52.5], [-20.16, -20.16, 20.16, 20.16],
+                    "g-", lw=0.5)
+            ax.plot([s * 52.5, s * 52.5], [-GOAL_HALF_WIDTH, GOAL_HALF_WIDTH], "k-", lw=3)
+        for (side, unum), p in sorted(f.players.items()):
+            col = colors[side]
+            ax.plot(p.x, p.y, "s" if p.goalie else "o", color=col, ms=7)
+            ax.text(p.x + 0.7, p.y - 0.7, str(unum), fontsize=7, color=col)
+            r = math.radians(p.body)
+            ax.plot([p.x, p.x + 1.6 * math.cos(r)], [p.y, p.y + 1.6 * math.sin(r)], "-",
+                    color=col, lw=1)
+        bx, by, bvx, bvy = f.ball
+        ax.plot(bx, by, "ko", ms=4)
+        ax.plot([bx, bx + 3 * bvx], [by, by + 3 * bvy], "k-", lw=1.2)
+        ax.set_title("cycle %d %s   %s (blue) vs %s (red)" % (c, f.mode, *game.teams),
+                     fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=70)
+    plt.close(fig)
+
+
+def game_logs(paths: Sequence[str]) -> List[str]:
+    """The .rcg files named, or found one directory level down (a match run's game-NNN/)."""
+    out: List[str] = []
+    for p in paths:
+        if os.path.isdir(p):
+            found = []
+            for d in sorted(os.listdir(p)):
+                sub = os.path.join(p, d)
+                cands = [sub] if os.path.isfile(sub) else (
+                    [os.path.join(sub, n) for n in sorted(os.listdir(sub))]
+                    if os.path.isdir(sub) else [])
+                found += [c for c in cands if c.endswith((".rcg", ".rcg.gz"))]
+            if not found:
+                raise LogError("no .rcg under %s" % p)
+            out += found
+        elif os.path.isfile(p):
+            out.append(p)
+        else:
+            raise LogError("%s: no such file or directory" % p)
+    return out

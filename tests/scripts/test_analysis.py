@@ -1,0 +1,153 @@
+"""Game-log analysis (scripts/match/analysis.py) on hand-written logs whose touches, shots
+and outcomes are known, and on a recorded game."""
+
+import os
+import tempfile
+import unittest
+
+from match import analysis
+from match.logs import LogError
+
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+
+
+def player(side, unum, x, y, kick=0, catch=0, tackle=0, goalie=False, vx=0.0, vy=0.0):
+    state = "0x9" if goalie else "0x1"
+    return ("((%s %d) 0 %s %g %g %g %g 0 0 (v h 120) (s 8000 1 1 130600) "
+            "(c %d 0 0 %d 0 0 0 0 %d 0 0))" % (side, unum, state, x, y, vx, vy, kick, catch,
+                                               tackle))
+
+
+def show(cycle, ball, players):
+    return "(show %d ((b) %g %g %g %g) %s)" % (cycle, *ball, " ".join(players))
+
+
+class Log:
+    """A text game log written to a temporary file."""
+
+    def __init__(self, lines):
+        self.dir = tempfile.TemporaryDirectory()
+        self.path = os.path.join(self.dir.name, "game.rcg")
+        with open(self.path, "w") as f:
+            f.write("ULG6\n(team 1 ss2d helios 0 0)\n" + "\n".join(lines) + "\n")
+
+    def __enter__(self):
+        return analysis.read_game(self.path)
+
+    def __exit__(self, *exc):
+        self.dir.cleanup()
+
+
+def scripted_game():
+    """l9 shoots from (40, 0) at cycle 2 and scores (goal_l at 5); r2 tackles at cycle 7;
+    l3 plays the ball back at 8; r9 shoots at 9 from (-40, 5) and the l goalie catches it at
+    11; at 12 l3 kicks it wide of the post."""
+    gk = player("l", 1, -50, 0, goalie=True)
+    lines = ["(playmode 1 play_on)",
+             show(1, (40, 0, 0, 0), [gk, player("l", 9, 39.5, 0), player("r", 2, 30, 5)]),
+             show(2, (42.82, 0.28, 2.65, 0.26),
+                  [gk, player("l", 9, 39.6, 0, kick=1), player("r", 2, 30, 5)]),
+             show(3, (45.5, 0.5, 2.5, 0.25), [gk, player("l", 9, 40, 0, kick=1),
+                                               player("r", 2, 30, 5)]),
+             "(playmode 5 goal_l)",
+             show(5, (0, 0, 0, 0), [gk, player("l", 9, -1, 0, kick=1), player("r", 2, 30, 5)]),
+             "(playmode 6 play_on)",
+             show(6, (-30, 5, 0, 0), [gk, player("l", 3, -29, 5, kick=0),
+                                      player("r", 2, -30.5, 5), player("r", 9, -39, 5)]),
+             show(7, (-30, 6, 0, 0.5), [gk, player("l", 3, -29, 5),
+                                        player("r", 2, -30.5, 5, tackle=1),
+                                        player("r", 9, -39, 5)]),
+             show(8, (-39.5, 5, -1.0, 0), [gk, player("l", 3, -29, 5, kick=1),
+                                           player("r", 2, -30.5, 5, tackle=1),
+                                           player("r", 9, -39, 5)]),
+             show(9, (-42.5, 4.6, -2.6, -0.4), [gk, player("l", 3, -29, 5, kick=1),
+                                                player("r", 2, -30.5, 5, tackle=1),
+                                                player("r", 9, -39, 5, kick=1)]),
+             show(10, (-45, 4.2, -2.4, -0.38), [gk, player("l", 3, -29, 5, kick=1),
+                                                player("r", 2, -30.5, 5, tackle=1),
+                                                player("r", 9, -39, 5, kick=1)]),
+             show(11, (-47.3, 3.8, 0, 0), [player("l", 1, -48, 3, catch=1, goalie=True),
+                                           player("l", 3, -29, 5, kick=1),
+                                           player("r", 2, -30.5, 5, tackle=1),
+                                           player("r", 9, -39, 5, kick=1)]),
+             show(12, (30, 10, 2.6, 0.4), [gk, player("l", 3, 28, 10, kick=2),
+                                           player("r", 2, -30.5, 5, tackle=1),
+                                           player("r", 9, -39, 5, kick=1)]),
+             ]
+    return lines
+
+
+class TouchesAndShots(unittest.TestCase):
+    def test_touches_come_from_the_counters(self):
+        with Log(scripted_game()) as g:
+            t = [(x.cycle, x.side, x.unum, x.kind) for x in analysis.touches(g)]
+        self.assertEqual(t, [(2, "l", 9, "kick"), (7, "r", 2, "tackle"), (8, "l", 3, "kick"),
+                             (9, "r", 9, "kick"), (11, "l", 1, "catch"), (12, "l", 3, "kick")])
+
+    def test_shots_and_their_outcomes(self):
+        with Log(scripted_game()) as g:
+            s = analysis.shots(g)
+        # l3's back pass at 8 is too slow (1.0) and the kick at 12 goes wide: 0.4 / 2.6 of
+        # the 22.5 m to the line puts it at y = 13.5.
+        self.assertEqual([(x.cycle, x.side, x.unum, x.outcome) for x in s],
+                         [(2, "l", 9, "goal"), (9, "r", 9, "caught")])
+        # From where the ball was kicked, and where it crosses the line: 0.26 / 2.65 of the
+        # 9.68 m from (42.82, 0.28).
+        self.assertEqual((s[0].x, s[0].y), (40.0, 0.0))
+        self.assertAlmostEqual(s[0].y_at_line, 0.28 + 0.26 / 2.65 * 9.68, places=6)
+
+    def test_summary_for_each_side(self):
+        with Log(scripted_game()) as g:
+            left = analysis.summary(g, "l")
+            right = analysis.summary(g, "r")
+        self.assertEqual((left["goals_for"], left["goals_against"]), (1, 0))
+        self.assertEqual((left["shots_for"], left["shots_against"]), (1, 1))
+        self.assertEqual((right["tackles"], left["opp_tackles"]), (1, 1))
+        self.assertEqual(left["kicks"], 3)
+        # play_on frames: 1, 2, 3, 6-12 (10); the ball in l's own third (x < -17.5) at 6-11.
+        self.assertAlmostEqual(left["own_third"], 0.6)
+        self.assertAlmostEqual(right["their_third"], 0.6)
+        self.assertAlmostEqual(left["their_third"], 0.4)  # 1, 2, 3 and 12
+
+    def test_team_names_give_the_side(self):
+        with Log(scripted_game()) as g:
+            self.assertEqual(analysis.side_of_team(g, "helios"), "r")
+            with self.assertRaises(LogError):
+                analysis.side_of_team(g, "nobody")
+
+
+class BadInput(unittest.TestCase):
+    def test_a_log_without_frames_is_an_error(self):
+        with self.assertRaises(LogError):
+            with Log(["(playmode 1 play_on)"]):
+                pass
+
+    def test_a_broken_show_line_names_its_line(self):
+        with self.assertRaises(LogError) as e:
+            with Log(["(show 1 nothing here)"]):
+                pass
+        self.assertIn(":3:", str(e.exception))
+
+
+class RecordedGame(unittest.TestCase):
+    def test_a_real_game_reads_whole(self):
+        g = analysis.read_game(os.path.join(DATA, "real_l_0-0.rcg.gz"))
+        self.assertEqual(g.teams, ("ss2d", "OPP"))
+        self.assertTrue(all(len(f.players) == 22 for f in g.frames))
+        s = analysis.summary(g, "l")
+        self.assertEqual((s["goals_for"], s["goals_against"]), (0, 0))
+        self.assertGreater(s["kicks"], 0)
+
+    def test_snapshot_writes_a_png(self):
+        g = analysis.read_game(os.path.join(DATA, "real_l_0-0.rcg.gz"))
+        with tempfile.TemporaryDirectory() as d:
+            out = os.path.join(d, "s.png")
+            analysis.snapshot(g, [g.frames[0].cycle, g.frames[-1].cycle], out)
+            with open(out, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
+            with self.assertRaises(LogError):
+                analysis.snapshot(g, [99999], out)
+
+
+if __name__ == "__main__":
+    unittest.main()
