@@ -232,10 +232,9 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     // A dribble is kept for its turn and kick too: planned afresh each cycle, it flips between
     // directions (each needing a turn first) and the ball never moves; unless pressed (then
     // the search decides) or there already.
-    const bool dribble_done =
-        committed_ && committed_->action.kind == chain::Kind::Dribble &&
-        (chain::oneKickPressed(world()) ||
-         committed_->action.target.dist(world().ball().pos) < 1.5);
+    const bool dribble_done = committed_ && committed_->action.kind == chain::Kind::Dribble &&
+                              (chain::oneKickPressed(world()) ||
+                               committed_->action.target.dist(world().ball().pos) < 1.5);
     if (committed_ && !dribble_done && committed_->cycle + 1 == game().time.cycle &&
         committed_->kicks_left > 0) {
         const chain::Action a = committed_->action;
@@ -245,7 +244,11 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
         if (execute(a, commands, allowed)) return true;
     }
     committed_.reset();
-    const chain::Context ctx(game().server_param);
+    chain::Context ctx(game().server_param);
+    // Held for more than a few cycles in a row: every further cycle of it counts against
+    // holding again (without it a holder with no pass on waits until he is tackled).
+    if (game().time.cycle - last_hold_cycle_ > 2) hold_streak_ = 0;
+    ctx.setHoldPenalty(kHoldPenaltyPerCycle * std::max(0, hold_streak_ - kFreeHoldCycles));
     // At a restart the others stand still at their places: older sightings still hold.
     const chain::State root = chain::rootState(world(), set_play ? 30 : 10);
     // In our own third a dribble lost is a chance for them: a pass, a shot or a clear only
@@ -256,7 +259,11 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     if (own_third && !set_play && result.path.empty()) {
         HoldBall hold;
         hold.table = &kickTable();
-        if (nearestOpponentToBall() > 6.0 && hold.execute(world(), commands)) return true;
+        if (nearestOpponentToBall() > 6.0 && hold_streak_ < kMaxFallbackHold &&
+            hold.execute(world(), commands)) {
+            noteHold(true);
+            return true;
+        }
         if (ClearBall().execute(world(), commands)) return true;
     }
     if (!result.path.empty()) {
@@ -284,6 +291,7 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
             }
         } else if (execute(first, commands)) {
             if (set_play) set_play_kick_cycle_ = game().time.cycle;
+            noteHold(first.kind == chain::Kind::Hold);
             const bool kick =
                 first.kind == chain::Kind::Pass || first.kind == chain::Kind::LeadPass ||
                 first.kind == chain::Kind::ThroughPass || first.kind == chain::Kind::Shoot;
@@ -339,9 +347,9 @@ void SamplePlayer::decide(CommandBuffer& commands) {
         };
         debugLog().text(DebugLog::kWorld,
                         "icpt self " + std::to_string(world().selfInterceptCycle()) + " mate " +
-                            who(m) + " opp " + who(o) + " bvel " + std::to_string(b.vel.x) +
-                            " " + std::to_string(b.vel.y) + " bpc " +
-                            std::to_string(b.pos_count) + " bvc " + std::to_string(b.vel_count));
+                            who(m) + " opp " + who(o) + " bvel " + std::to_string(b.vel.x) + " " +
+                            std::to_string(b.vel.y) + " bpc " + std::to_string(b.pos_count) +
+                            " bvc " + std::to_string(b.vel_count));
     }
     if (!world().ball().known() || world().ball().pos_count > 5) {
         scan(commands);
@@ -436,7 +444,11 @@ bool SamplePlayer::tackle(CommandBuffer& commands) {
     // A tackle freezes us for tackle_cycles: only when the ball is theirs (or soon will be),
     // and the surer the tackle must be the less is at stake.
     if (!opp_controls && !opp_first) return false;
-    const double need = ball.pos.x < -30.0 ? 0.5 : ball.pos.x < 0.0 ? 0.65 : 0.8;
+    // Any tackle, won or lost, freezes us for tackle_cycles: a lost one leaves the dribbler a
+    // free run past a defender who cannot move. Only a sure tackle, but for the last chance
+    // before a shot.
+    const bool last_chance = ball.pos.dist(Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0)) < 20.0;
+    const double need = last_chance ? 0.6 : 0.8;
     if (prob < need) return false;
     // The direction that gives the ball to one of us, or keeps it from them longest.
     const SelfObject& self = world().self();

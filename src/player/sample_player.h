@@ -83,6 +83,16 @@ class SamplePlayer final : public PlayerAgent {
         int kicks_left = 0;  // kicks it may still take
     };
     std::optional<Commitment> committed_;
+    // Consecutive cycles the ball was held (HoldBall), for the chain's hold penalty.
+    static constexpr double kHoldPenaltyPerCycle = 2.0;
+    static constexpr int kFreeHoldCycles = 2;
+    static constexpr int kMaxFallbackHold = 10;  // own third, nothing found: then clear
+    int hold_streak_ = 0;
+    int last_hold_cycle_ = -100;
+    void noteHold(bool held) {
+        hold_streak_ = held ? hold_streak_ + 1 : 0;
+        last_hold_cycle_ = held ? game().time.cycle : -100;
+    }
     bool recovering_ = false;
     int our_penalties_ = 0;  // our kicks of the shoot-out so far (this one included)
     PlayMode last_penalty_setup_ = PlayMode::PlayOn;

@@ -14,7 +14,9 @@ struct Fixture {
     ServerParam sp;
     PlayerType type = PlayerType::makeDefault(sp);
     Context ctx{sp};
-    Player mate(int unum, double x, double y) { return {unum, {x, y}, &type, false, 0, std::nullopt, {}}; }
+    Player mate(int unum, double x, double y) {
+        return {unum, {x, y}, &type, false, 0, std::nullopt, {}};
+    }
     Player opp(int unum, double x, double y, bool goalie = false) {
         return {unum, {x, y}, &type, goalie, 0, std::nullopt, {}};
     }
@@ -89,6 +91,23 @@ TEST(FieldEvaluator, OffensiveRiskFallsWithTheOpponentsDistance) {
     State pressed = f.holding(0.0, 0.0);
     pressed.theirs.push_back(f.opp(4, 2.0, 0.0));
     EXPECT_GT(e.evaluate(s, {}, f.ctx), e.evaluate(pressed, {}, f.ctx));
+}
+
+TEST(FieldEvaluator, HoldingAgainCostsTheHoldPenalty) {
+    Fixture f;
+    FieldEvaluator e;
+    const State s = f.holding(0.0, 0.0);
+    Action hold;  // Kind::Hold
+    Action dribble;
+    dribble.kind = Kind::Dribble;
+    const double held = e.evaluate(s, {hold}, f.ctx);
+    const double dribbled = e.evaluate(s, {dribble}, f.ctx);
+    EXPECT_DOUBLE_EQ(held, dribbled);  // the same state: no penalty by default
+    f.ctx.setHoldPenalty(6.0);
+    EXPECT_DOUBLE_EQ(e.evaluate(s, {hold}, f.ctx), held - 6.0);
+    EXPECT_DOUBLE_EQ(e.evaluate(s, {dribble}, f.ctx), dribbled);  // only chains that hold first
+    EXPECT_DOUBLE_EQ(e.evaluate(s, {dribble, hold}, f.ctx),
+                     e.evaluate(s, {dribble, dribble}, f.ctx));
 }
 
 TEST(ChainSearch, PressedInMidfieldItPassesToTheFreeForward) {
@@ -171,8 +190,10 @@ TEST(ChainSearch, TheWorkBudgetStopsTheSearchAtTheSamePointEveryTime) {
     s.holder = 7;
     s.ours.push_back({7, {0.0, 0.0}, &type, false, 0, std::nullopt, {}});
     for (int i = 0; i < 6; ++i) {
-        s.ours.push_back({8 + i, {5.0 + 4.0 * i, -12.0 + 5.0 * i}, &type, false, 0, std::nullopt, {}});
-        s.theirs.push_back({2 + i, {8.0 + 4.0 * i, 10.0 - 4.0 * i}, &type, false, 0, std::nullopt, {}});
+        s.ours.push_back(
+            {8 + i, {5.0 + 4.0 * i, -12.0 + 5.0 * i}, &type, false, 0, std::nullopt, {}});
+        s.theirs.push_back(
+            {2 + i, {8.0 + 4.0 * i, 10.0 - 4.0 * i}, &type, false, 0, std::nullopt, {}});
     }
     ChainSearch::Options o;
     o.max_nodes = 100000;

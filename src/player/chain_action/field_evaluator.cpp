@@ -25,6 +25,7 @@ double FieldEvaluator::evaluate(const State& s, const std::vector<Action>& path,
     } else {
         v -= offensiveRisk(s, ctx);
     }
+    if (!path.empty() && path.front().kind == Kind::Hold) v -= ctx.holdPenalty();
     return v - w_.per_action * static_cast<double>(path.size());
 }
 

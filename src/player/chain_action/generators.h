@@ -40,12 +40,18 @@ class Context {
     // budget cannot.
     long work() const { return work_; }
 
+    // Taken off a chain that starts by holding the ball: the holder has held it for a while
+    // already, and waiting longer for a better chance only lets them close in.
+    double holdPenalty() const { return hold_penalty_; }
+    void setHoldPenalty(double p) { hold_penalty_ = p; }
+
   private:
     const DashDistanceTable& dashTable(const PlayerType& type) const;
 
     ServerParam sp_;
     BallModel ball_;
     mutable long work_ = 0;
+    double hold_penalty_ = 0.0;
 };
 
 // An action generator proposes actions for the holder in state `s` and predicts their
