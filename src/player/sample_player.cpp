@@ -368,8 +368,9 @@ void SamplePlayer::decide(CommandBuffer& commands) {
 
 void SamplePlayer::trackLastTouch() {
     // Who played the ball last, as far as we can see: the nearest other player who has it
-    // within reach. While it is within our own reach the answer stands (a back pass stays one
-    // until somebody else plays the ball); a loose ball keeps it too.
+    // within reach, or who is seen tackling next to it (the server counts a tackle as a kick
+    // for the back-pass rule). While it is within our own reach the answer stands (a back
+    // pass stays one until somebody else plays the ball); a loose ball keeps it too.
     if (game().mode != PlayMode::PlayOn) {
         last_touch_ours_ = false;
         return;
@@ -377,7 +378,9 @@ void SamplePlayer::trackLastTouch() {
     if (world().ball().pos_count > 1 || world().selfKickable()) return;
     double best = 1e9;
     for (const PlayerObject& p : world().players()) {
-        if (p.pos_count > 1 || p.side == Side::Neutral || !world().kickableBy(p)) continue;
+        if (p.pos_count > 1 || p.side == Side::Neutral) continue;
+        const bool tackled = p.tackling && p.dist_from_ball < game().server_param.tackle_dist;
+        if (!world().kickableBy(p) && !tackled) continue;
         if (p.dist_from_ball < best) {
             best = p.dist_from_ball;
             last_touch_ours_ = p.side == world().self().side;
