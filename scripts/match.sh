@@ -7,7 +7,8 @@
 #   scripts/match.sh report DIR        re-make the table, CSV and PNG of a finished run
 #   scripts/match.sh analyze DIR|RCG... [--team NAME] [--shots] [--csv FILE]
 #                                      goals, shots (and how each ended), the ball's share
-#                                      of play in each third, kicks and tackles per game
+#                                      of play in each third, kicks, tackles, fouls, back
+#                                      passes, free-kick faults, drop balls per game
 #   scripts/match.sh snapshot RCG OUT.png CYCLE...   the field at those cycles, as a PNG
 #
 # Each game runs a server in synch + auto mode and both teams, each process in its own

@@ -186,7 +186,7 @@ def _outcome(game: Game, touch_list: List[Touch], i: int, t: Touch) -> str:
 
 def summary(game: Game, side: str) -> Dict[str, float]:
     """Numbers for `side` (l or r): goals, shots, share of play_on with the ball in its own
-    third and in the opponent's, touches and tackles."""
+    third and in the opponent's, touches and tackles, the infringements it was called for."""
     other = "r" if side == "l" else "l"
     ts = touches(game)
     sh = shots(game, ts)
@@ -196,6 +196,10 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     own = sum(1 for f in play if sign * f.ball[0] < -PITCH_HALF_LENGTH / 3.0)
     theirs = sum(1 for f in play if sign * f.ball[0] > PITCH_HALF_LENGTH / 3.0)
     goals = {s: sum(1 for _, m in game.modes if m == "goal_" + s) for s in "lr"}
+
+    def called(*names):  # play modes named after the side that infringed
+        return sum(1 for _, m in game.modes if m in {n + "_" + side for n in names})
+
     return {
         "goals_for": goals[side],
         "goals_against": goals[other],
@@ -206,6 +210,11 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         "kicks": sum(1 for t in ts if t.side == side and t.kind == "kick"),
         "tackles": sum(1 for t in ts if t.side == side and t.kind == "tackle"),
         "opp_tackles": sum(1 for t in ts if t.side == other and t.kind == "tackle"),
+        # Infringements by `side`; drop balls (a set play not taken in time) by either.
+        "fouls": called("foul_charge", "foul_push"),
+        "back_passes": called("back_pass"),
+        "kick_faults": called("free_kick_fault"),
+        "drop_balls": sum(1 for _, m in game.modes if m == "drop_ball"),
     }
 
 

@@ -349,7 +349,8 @@ def cmd_report(argv: List[str]) -> int:
 
 
 ANALYSIS_COLUMNS = ("goals_for", "goals_against", "shots_for", "shots_against", "own_third",
-                    "their_third", "kicks", "tackles", "opp_tackles")
+                    "their_third", "kicks", "tackles", "opp_tackles", "fouls", "back_passes",
+                    "kick_faults", "drop_balls")
 
 
 def cmd_analyze(argv: List[str]) -> int:

@@ -73,6 +73,11 @@ def scripted_game():
              show(12, (30, 10, 2.6, 0.4), [gk, player("l", 3, 28, 10, kick=2),
                                            player("r", 2, -30.5, 5, tackle=1),
                                            player("r", 9, -39, 5, kick=1)]),
+             # Named after the side that infringed: a foul by r, a back pass by l, then a
+             # drop ball.
+             "(playmode 13 foul_charge_r)", "(playmode 14 free_kick_l)",
+             "(playmode 20 back_pass_l)", "(playmode 21 indirect_free_kick_r)",
+             "(playmode 30 drop_ball)",
              ]
     return lines
 
@@ -108,6 +113,9 @@ class TouchesAndShots(unittest.TestCase):
         self.assertAlmostEqual(left["own_third"], 0.6)
         self.assertAlmostEqual(right["their_third"], 0.6)
         self.assertAlmostEqual(left["their_third"], 0.4)  # 1, 2, 3 and 12
+        self.assertEqual((left["fouls"], left["back_passes"], left["kick_faults"]), (0, 1, 0))
+        self.assertEqual((right["fouls"], right["back_passes"]), (1, 0))
+        self.assertEqual((left["drop_balls"], right["drop_balls"]), (1, 1))
 
     def test_team_names_give_the_side(self):
         with Log(scripted_game()) as g:
