@@ -10,10 +10,10 @@ Touches are read from the players' kick and tackle counters, so a kick the serve
 import math
 import os
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Dict, List, Optional, Sequence, Tuple
 
-from .logs import LogError, _open_text
+from .logs import LogError, _open_text, find_logs
 
 PITCH_HALF_LENGTH = 52.5
 GOAL_HALF_WIDTH = 7.01
@@ -274,17 +274,15 @@ def snapshot(game: Game, cycles: Sequence[int], out: str) -> None:
 
 
 def game_logs(paths: Sequence[str]) -> List[str]:
-    """The .rcg files named, or found one directory level down (a match run's game-NNN/)."""
+    """The .rcg files named, or the game log of a game directory, or of each game directory
+    in a match run's directory (game-NNN/)."""
     out: List[str] = []
     for p in paths:
         if os.path.isdir(p):
-            found = []
-            for d in sorted(os.listdir(p)):
-                sub = os.path.join(p, d)
-                cands = [sub] if os.path.isfile(sub) else (
-                    [os.path.join(sub, n) for n in sorted(os.listdir(sub))]
-                    if os.path.isdir(sub) else [])
-                found += [c for c in cands if c.endswith((".rcg", ".rcg.gz"))]
+            rcg = find_logs(p)[0]
+            found = [rcg] if rcg else [
+                r for r in (find_logs(os.path.join(p, d))[0] for d in sorted(os.listdir(p)))
+                if r]
             if not found:
                 raise LogError("no .rcg under %s" % p)
             out += found

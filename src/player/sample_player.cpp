@@ -295,8 +295,7 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
             const bool kick =
                 first.kind == chain::Kind::Pass || first.kind == chain::Kind::LeadPass ||
                 first.kind == chain::Kind::ThroughPass || first.kind == chain::Kind::Shoot;
-            if (kick && !set_play) committed_ = Commitment{first, game().time.cycle, 2};
-            if (first.kind == chain::Kind::Dribble && !set_play)
+            if ((kick || first.kind == chain::Kind::Dribble) && !set_play)
                 committed_ = Commitment{first, game().time.cycle, 2};
             if (first.to != 0 && first.to != game().unum) {
                 announced_pass_ = comm::PassItem{first.to, first.target};
@@ -719,22 +718,21 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     if (!back_pass && in_our_area && goalieInterceptShot(commands)) return;
     if (game().mode == PlayMode::PlayOn && in_our_area && ball.dist_from_self < 8.0) {
         if (playTheBall(commands)) return;
-    }
-    // Out to a loose ball in the area only when he gets there first of us, or when they
-    // would beat our fastest field player to it and he would not be late: a goalie who
-    // follows his own pass out leaves an empty goal behind the defender who lost it.
-    const int mine = world().selfInterceptCycle();
-    const InterceptResult* mate = world().fastestTeammate();
-    const InterceptResult* opp = world().fastestOpponent();
-    const bool goalie_first = !mate || mine < mate->cycle;
-    const bool rescue = mate && opp && opp->cycle < mate->cycle && mine <= opp->cycle;
-    if (game().mode == PlayMode::PlayOn && in_our_area && ball.dist_from_self < 8.0 &&
-        mine < InterceptTable::kHorizon && (goalie_first || rescue)) {
-        InterceptOptions o;
-        o.catch_area = !back_pass;
-        if (Intercept(o).execute(world(), commands)) return;
-        goTo(ball.pos, 0.5, 100.0, commands);
-        return;
+        // Out to a loose ball only when he gets there first of us, or when they would beat
+        // our fastest field player to it and he would not be late: a goalie who follows his
+        // own pass out leaves an empty goal behind the defender who lost it.
+        const int mine = world().selfInterceptCycle();
+        const InterceptResult* mate = world().fastestTeammate();
+        const InterceptResult* opp = world().fastestOpponent();
+        const bool goalie_first = !mate || mine < mate->cycle;
+        const bool rescue = mate && opp && opp->cycle < mate->cycle && mine <= opp->cycle;
+        if (mine < InterceptTable::kHorizon && (goalie_first || rescue)) {
+            InterceptOptions o;
+            o.catch_area = !back_pass;
+            if (Intercept(o).execute(world(), commands)) return;
+            goTo(ball.pos, 0.5, 100.0, commands);
+            return;
+        }
     }
     // Stand on the line from the goal centre to the ball, a few metres out.
     GoalieMove move;
