@@ -23,10 +23,12 @@ void BallFilter::reset(const Vector2D& pos, double pos_var, const Vector2D& vel,
     P_(0, 0) = P_(1, 1) = pos_var;
     P_(2, 2) = P_(3, 3) = vel_var;
     valid_ = true;
+    markSight();
 }
 
 void BallFilter::predict(const Vector2D& accel, double accel_var) {
     if (!valid_) return;
+    ++steps_since_sight_;
     // With the kick first: v1 = v + a; pos += v1; v = decay * v1.
     x_(2) += accel.x;
     x_(3) += accel.y;
@@ -67,14 +69,29 @@ bool BallFilter::update(const Observation& obs) {
         consistent = vinnov.dot(VS.ldlt().solve(vinnov)) < 25.0;
     }
     if (!consistent) {
-        // Kicked by someone we could not foresee: start over from this sight.
-        reset(obs.pos, 0.0, obs.has_vel ? obs.vel : Vector2D(0.0, 0.0), 0.0);
-        P_.topLeftCorner<2, 2>() = obs.pos_cov;
+        // Kicked by someone we could not foresee: start over from this sight. Without a seen
+        // velocity, take it from the move since the last sight, as if the kick came right after
+        // it (a ball taken as still would have the intercept table send nobody after a pass).
+        const int n = steps_since_sight_;
+        Vector2D vel(0.0, 0.0);
+        Eigen::Matrix2d vel_cov = Eigen::Matrix2d::Identity() * 4.0;
         if (obs.has_vel) {
-            P_.bottomRightCorner<2, 2>() = obs.vel_cov;
-        } else {
-            P_(2, 2) = P_(3, 3) = 4.0;
+            vel = obs.vel;
+            vel_cov = obs.vel_cov;
+        } else if (n >= 1 && n <= 3) {
+            double travel = 0.0;  // distance factor of n steps of a decaying ball
+            for (int i = 0; i < n; ++i) travel += std::pow(decay_, i);
+            const double scale = std::pow(decay_, n) / travel;
+            const Eigen::Vector2d v = scale * (z - sight_pos_);
+            vel = Vector2D(v(0), v(1));
+            // Unsure when in those steps it was kicked: the more steps, the less sure.
+            vel_cov = scale * scale * (obs.pos_cov + sight_pos_cov_) +
+                      Eigen::Matrix2d::Identity() * (0.01 + 0.1 * (n - 1));
         }
+        reset(obs.pos, 0.0, vel, 0.0);
+        P_.topLeftCorner<2, 2>() = obs.pos_cov;
+        P_.bottomRightCorner<2, 2>() = vel_cov;
+        markSight();
         return false;
     }
     Eigen::Matrix<double, 4, 2> K = P_.leftCols<2>() * S.inverse();
@@ -91,6 +108,7 @@ bool BallFilter::update(const Observation& obs) {
         H(1, 3) = 1.0;
         P_ = (Eigen::Matrix4d::Identity() - KV * H) * P_;
     }
+    markSight();
     return true;
 }
 

@@ -38,8 +38,19 @@ class BallFilter {
     double velStdDev() const { return std::sqrt(0.5 * (P_(2, 2) + P_(3, 3))); }
 
   private:
+    void markSight() {
+        sight_pos_ = x_.head<2>();
+        sight_pos_cov_ = P_.topLeftCorner<2, 2>();
+        steps_since_sight_ = 0;
+    }
+
     Eigen::Vector4d x_ = Eigen::Vector4d::Zero();
     Eigen::Matrix4d P_ = Eigen::Matrix4d::Identity() * 1e4;
+    // The position right after the last sight (or reset) and the steps since: a restart
+    // without a seen velocity takes it from the move since then.
+    Eigen::Vector2d sight_pos_ = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d sight_pos_cov_ = Eigen::Matrix2d::Identity() * 1e4;
+    int steps_since_sight_ = 0;
     bool valid_ = false;
     double decay_ = 0.94;
     double rand_ = 0.05;
