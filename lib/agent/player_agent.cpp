@@ -53,8 +53,9 @@ ThinkClock::Summary ThinkClock::summary() const {
 bool ThinkClock::writeCsv(const std::string& path) const {
     std::ofstream out(path);
     if (!out) return false;
-    out << "cycle,think_ms\n";
-    for (std::size_t i = 0; i < ms_.size(); ++i) out << cycles_[i] << ',' << ms_[i] << '\n';
+    out << "cycle,think_ms,decide_ms\n";
+    for (std::size_t i = 0; i < ms_.size(); ++i)
+        out << cycles_[i] << ',' << ms_[i] << ',' << decide_ms_[i] << '\n';
     return static_cast<bool>(out);
 }
 
@@ -222,6 +223,7 @@ void PlayerAgent::act() {
     const double start = ThinkClock::threadMs();
     CommandBuffer commands;
     decide(commands);
+    think_.addDecision(ThinkClock::threadMs() - start);
     const std::string datagram = commands.compose();
     world_.onCommandsSent(parsePlayerCommands(datagram));
     session_.send(datagram);

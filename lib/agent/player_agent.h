@@ -28,11 +28,16 @@ class ThinkClock {
   public:
     static double threadMs();
     void add(double ms) { pending_ += ms; }
+    // The part of it spent deciding (already counted by add()): a slow cycle then tells
+    // whether the world update or the decision took the time.
+    void addDecision(double ms) { pending_decide_ += ms; }
     // The cycle is decided: close its account.
     void closeCycle(int cycle) {
         cycles_.push_back(cycle);
         ms_.push_back(pending_);
+        decide_ms_.push_back(pending_decide_);
         pending_ = 0.0;
+        pending_decide_ = 0.0;
     }
     const std::vector<double>& perCycle() const { return ms_; }
     // mean, p99 and max in milliseconds.
@@ -45,8 +50,10 @@ class ThinkClock {
 
   private:
     double pending_ = 0.0;
+    double pending_decide_ = 0.0;
     std::vector<int> cycles_;
     std::vector<double> ms_;
+    std::vector<double> decide_ms_;
 };
 
 // The player's main loop. It owns the transport (live UDP, recording, or offline replay),

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <fstream>
 #include <future>
+#include <iterator>
 #include <string>
 #include <thread>
 
@@ -170,6 +171,20 @@ TEST(ThinkClock, SummaryOfHandWorkedTimes) {
     EXPECT_NEAR(s.mean, 5.05, 1e-9);
     EXPECT_NEAR(s.p99, 9.9, 1e-9);  // index floor(0.99 * 99) = 98 -> 9.9
     EXPECT_NEAR(s.max, 10.0, 1e-9);
+}
+
+TEST(ThinkClock, TheCsvSplitsOffTheDecision) {
+    ThinkClock clock;
+    clock.add(3.0);
+    clock.addDecision(2.0);  // part of the 3 ms
+    clock.closeCycle(7);
+    clock.add(1.0);
+    clock.closeCycle(8);
+    const std::string path = ::testing::TempDir() + "think_split.csv";
+    ASSERT_TRUE(clock.writeCsv(path));
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text, "cycle,think_ms,decide_ms\n7,3,2\n8,1,0\n");
 }
 
 TEST(AgentLoop, ReplayReportsADivergence) {
