@@ -251,11 +251,11 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     ctx.setHoldPenalty(kHoldPenaltyPerCycle * std::max(0, hold_streak_ - kFreeHoldCycles));
     // At a restart the others stand still at their places: older sightings still hold.
     const chain::State root = chain::rootState(world(), set_play ? 30 : 10);
-    // In our own third a dribble lost is a chance for them: a pass, a shot or a clear only
-    // (the restart generators), and with none of those the ball is kept while nobody is near,
-    // else cleared.
+    // In our own third a ball lost is a shot against us: only a sure pass or dribble (the
+    // risky check below clears instead of anything less), and with nothing found the ball is
+    // kept while nobody is near, else cleared.
     const bool own_third = world().ball().pos.x < kDefensiveZoneX;
-    const auto result = (set_play || own_third ? restart_search_ : search_).search(root, ctx);
+    const auto result = (set_play ? restart_search_ : search_).search(root, ctx);
     if (own_third && !set_play && result.path.empty()) {
         HoldBall hold;
         hold.table = &kickTable();
@@ -275,7 +275,8 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
                             " ms " + std::to_string(result.elapsed_ms));
         debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
                         first.target.x, first.target.y, "red");
-        // From our own third a risky pass is a gift: only a clearly safe one, else clear.
+        // From our own third a risky pass or dribble (or a hold) is a gift: only a clearly
+        // safe one, else clear.
         const bool risky = world().ball().pos.x < -25.0 && first.kind != chain::Kind::Shoot &&
                            first.kind != chain::Kind::Clear && first.safety_margin < 3;
         // A goal kick must leave our area in one go: the taker may not kick it again after a
@@ -302,6 +303,11 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
             }
             return true;
         }
+    }
+    // Nothing planned: in our half the ball goes long and wide, never 15 m up the middle.
+    if (world().ball().pos.x < 0.0 && ClearBall().execute(world(), commands)) {
+        if (set_play) set_play_kick_cycle_ = game().time.cycle;
+        return true;
     }
     return kickTowardGoal(commands);
 }

@@ -182,6 +182,26 @@ TEST(PassGenerator, NoPassToATeammateInAnOffsidePosition) {
     EXPECT_TRUE(out.empty());
 }
 
+TEST(PassGenerator, NoPassToOurGoalieNorIntoOurPenaltyArea) {
+    Fixture f;
+    // A defender outside our area, free teammates around: the goalie gets no pass, no pass
+    // ends in the area or near it (the man inside it only ahead of it), the wide man gets his.
+    State s = f.holding(-30.0, 10.0);
+    Player goalie = f.mate(1, -50.0, 0.0);
+    goalie.goalie = true;
+    s.ours.push_back(goalie);
+    s.ours.push_back(f.mate(2, -42.0, -5.0));  // in our area
+    s.ours.push_back(f.mate(4, -30.0, -20.0));
+    const auto passes = run<PassGenerator>(s, f.ctx);
+    bool to_4 = false;
+    for (const auto& c : passes) {
+        EXPECT_NE(c.action.to, 1);
+        EXPECT_FALSE(ServerParam::inOurPenaltyArea(c.action.target.x, c.action.target.y, 3.0));
+        to_4 = to_4 || c.action.to == 4;
+    }
+    EXPECT_TRUE(to_4);
+}
+
 TEST(ChainSearch, TheWorkBudgetStopsTheSearchAtTheSamePointEveryTime) {
     const ServerParam sp;
     const PlayerType type = PlayerType::makeDefault(sp);

@@ -11,9 +11,10 @@ namespace ss2d::chain {
 namespace {
 
 constexpr int kNever = 1000;
-constexpr double kMaxKickSpeed = 2.7;     // one strong kick, a little under ball_speed_max
-constexpr double kMaxArrivalSpeed = 1.8;  // faster than this is hard to control
-constexpr double kDribbleSpeed = 0.8;     // m per cycle with the ball, kick and dashes
+constexpr double kMaxKickSpeed = 2.7;       // one strong kick, a little under ball_speed_max
+constexpr double kMaxArrivalSpeed = 1.8;    // faster than this is hard to control
+constexpr double kDribbleSpeed = 0.8;       // m per cycle with the ball, kick and dashes
+constexpr double kOwnAreaPassMargin = 3.0;  // no pass is received this close to our area
 
 bool inField(const Vector2D& p, double margin = 1.0) {
     return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH - margin &&
@@ -90,8 +91,7 @@ int Context::receiverCycles(const Player& p, const Vector2D& target) const {
     if (dist <= 0.0) return 1;
     int turns = dist > 1.0 ? 1 : 0;
     if (p.body) {
-        const double angle =
-            std::fabs(((target - next).th() - AngleDeg(*p.body)).degree());
+        const double angle = std::fabs(((target - next).th() - AngleDeg(*p.body)).degree());
         const double speed = p.vel.r();
         const double first = type->effectiveTurn(sp_.maxmoment, speed);
         const double second = type->effectiveTurn(sp_.maxmoment, speed * type->player_decay);
@@ -129,7 +129,8 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                              std::vector<Candidate>& out) const {
     const BallModel& ball = ctx.ball();
     for (const Player& r : s.ours) {
-        if (r.unum == s.holder || r.pos_count > 5) continue;
+        // Never to our goalie: he may not catch it (back pass), and a ball he misses is a goal.
+        if (r.unum == s.holder || r.pos_count > 5 || r.goalie) continue;
         if (r.pos.x > s.offside_x && r.pos.x > s.ball.x) continue;  // offside
         struct Point {
             Vector2D pos;
@@ -145,6 +146,8 @@ void PassGenerator::generate(const State& s, const Context& ctx,
         points.push_back({r.pos + Vector2D(12.0, 0.0), Kind::ThroughPass});
         for (const Point& pt : points) {
             if (!inField(pt.pos, 2.0)) continue;
+            // Nor in front of our goal: a ball lost there is a shot against us.
+            if (ServerParam::inOurPenaltyArea(pt.pos.x, pt.pos.y, kOwnAreaPassMargin)) continue;
             const double dist = s.ball.dist(pt.pos);
             if (dist < 3.0 || dist > 40.0) continue;
             const int receiver = ctx.receiverCycles(r, pt.pos);
@@ -183,10 +186,8 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
     if (!me) return;
     for (double ang = -120.0; ang <= 120.0; ang += 30.0) {
         // Facing away the dribble turns first (the skill keeps the ball meanwhile).
-        const int turn = me->body && std::fabs((AngleDeg(ang) - AngleDeg(*me->body)).degree()) >
-                                         12.0
-                             ? 1
-                             : 0;
+        const int turn =
+            me->body && std::fabs((AngleDeg(ang) - AngleDeg(*me->body)).degree()) > 12.0 ? 1 : 0;
         for (double len : {3.0, 6.0, 10.0}) {
             const Vector2D target = s.ball + Vector2D::polar2vector(len, AngleDeg(ang));
             if (!inField(target, 1.5)) continue;
@@ -236,9 +237,9 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
         const Vector2D target(ServerParam::PITCH_HALF_LENGTH + 0.5, y);
         const double dist = s.ball.dist(target);
         // Pressed, the shot is what one kick gives.
-        const double speed = s.one_kick
-                                 ? std::min(kMaxKickSpeed + 0.3, 0.95 * s.oneKickSpeedToward(target))
-                                 : kMaxKickSpeed + 0.3;
+        const double speed =
+            s.one_kick ? std::min(kMaxKickSpeed + 0.3, 0.95 * s.oneKickSpeedToward(target))
+                       : kMaxKickSpeed + 0.3;
         const int n = ball.cyclesToTravel(speed, dist);
         if (n == BallModel::kNever) continue;
         const int opp = ctx.opponentReach(s, s.ball, target, speed, n);
@@ -294,7 +295,9 @@ std::unique_ptr<Generator> makeGenerator(const std::string& name) {
 }
 }  // namespace
 
-std::vector<std::string> generatorNames() { return {"pass", "dribble", "shoot", "hold", "clear"}; }
+std::vector<std::string> generatorNames() {
+    return {"pass", "dribble", "shoot", "hold", "clear"};
+}
 
 std::optional<std::vector<std::unique_ptr<Generator>>> makeGenerators(
     const std::vector<std::string>& names, std::string* unknown) {

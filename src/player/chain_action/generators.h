@@ -67,7 +67,7 @@ class Generator {
 // Passes to each teammate: direct (to his feet), lead (ahead of him, toward goal), through (into
 // space behind the defence). The ball's first speed makes it arrive slow enough to control; a
 // pass is kept only if every opponent arrives later than the receiver on every cycle of the
-// ball's path.
+// ball's path. None goes to our goalie or ends in or near our penalty area.
 class PassGenerator final : public Generator {
   public:
     const char* name() const override { return "pass"; }
