@@ -251,9 +251,8 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     ctx.setHoldPenalty(kHoldPenaltyPerCycle * std::max(0, hold_streak_ - kFreeHoldCycles));
     // At a restart the others stand still at their places: older sightings still hold.
     const chain::State root = chain::rootState(world(), set_play ? 30 : 10);
-    // In our own third a ball lost is a shot against us: only a sure pass or dribble (the
-    // risky check below clears instead of anything less), and with nothing found the ball is
-    // kept while nobody is near, else cleared.
+    // In our own third a ball lost is a shot against us: only a sure pass or dribble, or a
+    // hold while nobody is near (the risky check below clears instead of anything less).
     const bool own_third = world().ball().pos.x < kDefensiveZoneX;
     const auto result = (set_play ? restart_search_ : search_).search(root, ctx);
     if (own_third && !set_play && result.path.empty()) {
@@ -275,10 +274,13 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
                             " ms " + std::to_string(result.elapsed_ms));
         debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
                         first.target.x, first.target.y, "red");
-        // From our own third a risky pass or dribble (or a hold) is a gift: only a clearly
-        // safe one, else clear.
+        // From our own third a risky pass or dribble is a gift: only a clearly safe one, else
+        // clear; the ball is held there only while nobody is near, and not for long.
+        const bool safe_hold = first.kind == chain::Kind::Hold && nearestOpponentToBall() > 6.0 &&
+                               hold_streak_ < kMaxFallbackHold;
         const bool risky = world().ball().pos.x < -25.0 && first.kind != chain::Kind::Shoot &&
-                           first.kind != chain::Kind::Clear && first.safety_margin < 3;
+                           first.kind != chain::Kind::Clear && first.safety_margin < 3 &&
+                           !safe_hold;
         // A goal kick must leave our area in one go: the taker may not kick it again after a
         // dash before it has (free_kick_fault), and nobody else may play it there.
         const bool goal_kick =
