@@ -255,15 +255,15 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     // hold while nobody is near (the risky check below clears instead of anything less).
     const bool own_third = world().ball().pos.x < kDefensiveZoneX;
     const auto result = (set_play ? restart_search_ : search_).search(root, ctx);
-    if (own_third && !set_play && result.path.empty()) {
+    // There the ball is held only while nobody is near, and not for long.
+    const bool may_hold = nearestOpponentToBall() > 6.0 && hold_streak_ < kMaxFallbackHold;
+    if (own_third && !set_play && result.path.empty() && may_hold) {
         HoldBall hold;
         hold.table = &kickTable();
-        if (nearestOpponentToBall() > 6.0 && hold_streak_ < kMaxFallbackHold &&
-            hold.execute(world(), commands)) {
+        if (hold.execute(world(), commands)) {
             noteHold(true);
             return true;
         }
-        if (ClearBall().execute(world(), commands)) return true;
     }
     if (!result.path.empty()) {
         const chain::Action& first = result.path.front();
@@ -275,9 +275,8 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
         debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
                         first.target.x, first.target.y, "red");
         // From our own third a risky pass or dribble is a gift: only a clearly safe one, else
-        // clear; the ball is held there only while nobody is near, and not for long.
-        const bool safe_hold = first.kind == chain::Kind::Hold && nearestOpponentToBall() > 6.0 &&
-                               hold_streak_ < kMaxFallbackHold;
+        // clear (below).
+        const bool safe_hold = first.kind == chain::Kind::Hold && may_hold;
         const bool risky = world().ball().pos.x < -25.0 && first.kind != chain::Kind::Shoot &&
                            first.kind != chain::Kind::Clear && first.safety_margin < 3 &&
                            !safe_hold;
@@ -287,12 +286,7 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
             game().mode == PlayMode::GoalKickLeft || game().mode == PlayMode::GoalKickRight;
         const bool stays_in_area =
             goal_kick && ServerParam::inOurPenaltyArea(first.target.x, first.target.y, 1.0);
-        if (risky || stays_in_area) {
-            if (ClearBall().execute(world(), commands)) {
-                if (set_play) set_play_kick_cycle_ = game().time.cycle;
-                return true;
-            }
-        } else if (execute(first, commands)) {
+        if (!risky && !stays_in_area && execute(first, commands)) {
             if (set_play) set_play_kick_cycle_ = game().time.cycle;
             noteHold(first.kind == chain::Kind::Hold);
             const bool kick =
@@ -306,7 +300,8 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
             return true;
         }
     }
-    // Nothing planned: in our half the ball goes long and wide, never 15 m up the middle.
+    // Nothing planned, or the plan too risky here: in our half the ball goes long and wide,
+    // never 15 m up the middle.
     if (world().ball().pos.x < 0.0 && ClearBall().execute(world(), commands)) {
         if (set_play) set_play_kick_cycle_ = game().time.cycle;
         return true;

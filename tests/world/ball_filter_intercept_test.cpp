@@ -31,45 +31,39 @@ TEST(BallFilter, ConvergesOnARollingBallFromNoisySights) {
     EXPECT_LT(f.vel().dist(vel), 0.06);
 }
 
-TEST(BallFilter, AnUnforeseenKickRestartsTheFilter) {
+// A still ball at (10, 0), known to a centimetre, last seen `steps` cycles ago.
+BallFilter stillBallSeen(int steps) {
     BallFilter f;
     f.configure(0.94, 0.05);
     f.reset({10.0, 0.0}, 0.01, {0.0, 0.0}, 1e-4);
-    f.predict();
-    BallFilter::Observation obs;
-    obs.pos = {12.5, 1.0};  // kicked away by someone else
-    obs.pos_cov = Eigen::Matrix2d::Identity() * 0.01;
-    EXPECT_FALSE(f.update(obs));
-    EXPECT_LT(f.pos().dist(obs.pos), 1e-9);
+    for (int i = 0; i < steps; ++i) f.predict();
+    return f;
 }
 
-TEST(BallFilter, ARestartWithoutASeenVelocityTakesItFromTheMove) {
-    BallFilter f;
-    f.configure(0.94, 0.05);
-    f.reset({10.0, 0.0}, 0.01, {0.0, 0.0}, 1e-4);
-    f.predict();
-    // Kicked to (2.5, 1.0) per cycle right after the last sight: it is at (12.5, 1.0) and,
-    // after the step's decay, moves at 0.94 of that.
+// A sight of the ball's position only (no velocity), to a tenth of a metre.
+BallFilter::Observation positionOnly(const Vector2D& pos) {
     BallFilter::Observation obs;
-    obs.pos = {12.5, 1.0};
+    obs.pos = pos;
     obs.pos_cov = Eigen::Matrix2d::Identity() * 0.01;
+    return obs;
+}
+
+TEST(BallFilter, AnUnforeseenKickRestartsTheFilterWithTheVelocityOfTheMove) {
+    BallFilter f = stillBallSeen(1);
+    // Kicked away by someone else, to (2.5, 1.0) per cycle right after the last sight: it is
+    // at (12.5, 1.0) and, after the step's decay, moves at 0.94 of that.
+    const auto obs = positionOnly({12.5, 1.0});
     EXPECT_FALSE(f.update(obs));
+    EXPECT_LT(f.pos().dist(obs.pos), 1e-9);
     EXPECT_NEAR(f.vel().x, 2.5 * 0.94, 1e-9);
     EXPECT_NEAR(f.vel().y, 1.0 * 0.94, 1e-9);
     EXPECT_LT(f.velStdDev(), 0.2);
 }
 
 TEST(BallFilter, ARestartTwoStepsAfterTheLastSightSpreadsTheMoveOverBoth) {
-    BallFilter f;
-    f.configure(0.94, 0.05);
-    f.reset({10.0, 0.0}, 0.01, {0.0, 0.0}, 1e-4);
-    f.predict();
-    f.predict();  // no sight in between
+    BallFilter f = stillBallSeen(2);  // no sight in between
     // Kicked to 2.0 per cycle after the sight: 2.0 + 1.88 further on, moving at 2.0 * 0.94^2.
-    BallFilter::Observation obs;
-    obs.pos = {10.0 + 2.0 + 2.0 * 0.94, 0.0};
-    obs.pos_cov = Eigen::Matrix2d::Identity() * 0.01;
-    EXPECT_FALSE(f.update(obs));
+    EXPECT_FALSE(f.update(positionOnly({10.0 + 2.0 + 2.0 * 0.94, 0.0})));
     EXPECT_NEAR(f.vel().x, 2.0 * 0.94 * 0.94, 1e-9);
     EXPECT_NEAR(f.vel().y, 0.0, 1e-9);
     // Unsure when it was kicked: less sure than after one step.
