@@ -450,10 +450,12 @@ bool SamplePlayer::tackle(CommandBuffer& commands) {
     // and the surer the tackle must be the less is at stake.
     if (!opp_controls && !opp_first) return false;
     // Any tackle, won or lost, freezes us for tackle_cycles: a lost one leaves the dribbler a
-    // free run past a defender who cannot move. Only a sure tackle, but for the last chance
-    // before a shot.
+    // free run past a defender who cannot move, and a won one against a dribbler who kicks in
+    // the same cycle goes where the server's sum of both sends it. At 0.8 two tackles in three
+    // gave the ball straight back. Only a near-certain tackle, but for the last chance before
+    // a shot.
     const bool last_chance = ball.pos.dist(Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0)) < 20.0;
-    const double need = last_chance ? 0.6 : 0.8;
+    const double need = last_chance ? kLastChanceTackleProb : kTackleProb;
     if (prob < need) return false;
     // The direction that gives the ball to one of us, or keeps it from them longest.
     const SelfObject& self = world().self();

@@ -51,6 +51,8 @@ class SamplePlayer final : public PlayerAgent {
     double positioningPower(const Vector2D& target);
     // Tackle the ball away from an opponent when the success probability is high enough.
     bool tackle(CommandBuffer& commands);
+    static constexpr double kTackleProb = 0.95;
+    static constexpr double kLastChanceTackleProb = 0.7;  // within 20 m of our goal
     // Defenders: the home position pulled goal-side of the attackers near it (marking is
     // markTarget()'s).
     Vector2D defensivePosition(const Vector2D& home) const;

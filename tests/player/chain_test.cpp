@@ -79,6 +79,23 @@ TEST(ShootGenerator, AnEmptyGoalFromTheBoxIsShotAndAGoalieNarrowsTheChoice) {
     EXPECT_TRUE(run<ShootGenerator>(f.holding(0.0, 0.0), f.ctx).empty());
 }
 
+TEST(ShootGenerator, AGoalieSeenAFewCyclesAgoStillLeavesTheCorners) {
+    // He reacts a cycle after the kick, and only a cycle of staleness is credited: from 10 m a
+    // shot into either corner beats a goalie on his line seen three cycles ago (the pass
+    // rules, three cycles of credit and no reaction, found none).
+    Fixture f;
+    State s = f.holding(41.5, 0.0);
+    Player keeper = f.opp(1, 51.5, 0.0, true);
+    keeper.pos_count = 3;
+    s.theirs.push_back(keeper);
+    const auto shots = run<ShootGenerator>(s, f.ctx);
+    ASSERT_FALSE(shots.empty());
+    for (const auto& c : shots) EXPECT_GT(std::fabs(c.action.target.y), 3.0) << "at the keeper";
+    // A defender on the line to a corner still blocks that corner.
+    s.theirs.push_back(f.opp(4, 46.5, 3.0));
+    for (const auto& c : run<ShootGenerator>(s, f.ctx)) EXPECT_LT(c.action.target.y, 3.0);
+}
+
 TEST(FieldEvaluator, OffensiveRiskFallsWithTheOpponentsDistance) {
     Fixture f;
     FieldEvaluator e;

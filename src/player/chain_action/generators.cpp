@@ -15,6 +15,9 @@ constexpr double kMaxKickSpeed = 2.7;       // one strong kick, a little under b
 constexpr double kMaxArrivalSpeed = 1.8;    // faster than this is hard to control
 constexpr double kDribbleSpeed = 0.8;       // m per cycle with the ball, kick and dashes
 constexpr double kOwnAreaPassMargin = 3.0;  // no pass is received this close to our area
+constexpr double kShotRange = 30.0;         // metres from the goal centre
+constexpr int kShotReaction = 1;            // cycles before anyone reacts to a shot
+constexpr int kShotStaleCredit = 1;         // staleness credited to opponents on a shot
 
 bool inField(const Vector2D& p, double margin = 1.0) {
     return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH - margin &&
@@ -230,7 +233,7 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
 void ShootGenerator::generate(const State& s, const Context& ctx,
                               std::vector<Candidate>& out) const {
     const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
-    if (s.ball.dist(goal) > 28.0) return;
+    if (s.ball.dist(goal) > kShotRange) return;
     const double half = ctx.sp().goal_width * 0.5 - 0.7;
     const BallModel& ball = ctx.ball();
     for (double y = -half; y <= half + 1e-9; y += half / 3.0) {
@@ -242,7 +245,22 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
                        : kMaxKickSpeed + 0.3;
         const int n = ball.cyclesToTravel(speed, dist);
         if (n == BallModel::kNever) continue;
-        const int opp = ctx.opponentReach(s, s.ball, target, speed, n);
+        // Not opponentReach(): they see a shot a cycle after the kick at the earliest, and a
+        // goalie's place is known well (he follows the ball, and is looked at), so only a
+        // cycle of staleness is credited. With the pass rules no shot was found beyond 14 m,
+        // nor any against a goalie seen three cycles ago.
+        int opp = kNever;
+        const Vector2D dir = (target - s.ball) / dist;
+        for (const Player& o : s.theirs) {
+            const int credit = std::min(o.pos_count, kShotStaleCredit);
+            for (int k = 1; k <= n && k < opp; ++k) {
+                const Vector2D b = s.ball + dir * std::min(dist, ball.distanceAfter(speed, k));
+                if (ctx.reachCycles(o, b) + kShotReaction - credit <= k) {
+                    opp = k;
+                    break;
+                }
+            }
+        }
         if (opp <= n) continue;
         Candidate c;
         c.action = {Kind::Shoot, s.holder, 0, target, speed, n, opp - n};

@@ -82,7 +82,7 @@ class DribbleGenerator final : public Generator {
 };
 
 // Shots at points along the goal mouth, at full speed, that no opponent (goalie included)
-// reaches before the ball crosses the line.
+// reaches before the ball crosses the line; they react a cycle after the kick.
 class ShootGenerator final : public Generator {
   public:
     const char* name() const override { return "shoot"; }
