@@ -116,16 +116,19 @@ int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D&
         const double along = std::clamp(rel.innerProduct(dir), 0.0, len);
         const double off = (from + dir * along).dist(o.pos);
         if (off > steps * 1.05 + 3.0) continue;
-        const int credit = std::min(o.pos_count, 3);
-        for (int k = 1; k <= steps && k < first; ++k) {
-            const Vector2D b = from + dir * std::min(len, ball_.distanceAfter(first_speed, k));
-            if (reachCycles(o, b) - credit <= k) {
-                first = k;
-                break;
-            }
-        }
+        first =
+            pathReach(o, from, dir, len, first_speed, steps, first, 0, std::min(o.pos_count, 3));
     }
     return first;
+}
+
+int Context::pathReach(const Player& o, const Vector2D& from, const Vector2D& dir, double len,
+                       double first_speed, int steps, int limit, int reaction, int credit) const {
+    for (int k = 1; k <= steps && k < limit; ++k) {
+        const Vector2D b = from + dir * std::min(len, ball_.distanceAfter(first_speed, k));
+        if (reachCycles(o, b) + reaction - credit <= k) return k;
+    }
+    return limit;
 }
 
 void PassGenerator::generate(const State& s, const Context& ctx,
@@ -245,21 +248,15 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
                        : kMaxKickSpeed + 0.3;
         const int n = ball.cyclesToTravel(speed, dist);
         if (n == BallModel::kNever) continue;
-        // Not opponentReach(): they see a shot a cycle after the kick at the earliest, and a
-        // goalie's place is known well (he follows the ball, and is looked at), so only a
-        // cycle of staleness is credited. With the pass rules no shot was found beyond 14 m,
-        // nor any against a goalie seen three cycles ago.
+        // Not opponentReach()'s pass rule: they see a shot a cycle after the kick at the
+        // earliest, and a goalie's place is known well (he follows the ball, and is looked at),
+        // so only a cycle of staleness is credited. With the pass rule no shot was found beyond
+        // 14 m, nor any against a goalie seen three cycles ago.
         int opp = kNever;
         const Vector2D dir = (target - s.ball) / dist;
         for (const Player& o : s.theirs) {
-            const int credit = std::min(o.pos_count, kShotStaleCredit);
-            for (int k = 1; k <= n && k < opp; ++k) {
-                const Vector2D b = s.ball + dir * std::min(dist, ball.distanceAfter(speed, k));
-                if (ctx.reachCycles(o, b) + kShotReaction - credit <= k) {
-                    opp = k;
-                    break;
-                }
-            }
+            opp = ctx.pathReach(o, s.ball, dir, dist, speed, n, opp, kShotReaction,
+                                std::min(o.pos_count, kShotStaleCredit));
         }
         if (opp <= n) continue;
         Candidate c;

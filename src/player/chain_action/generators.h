@@ -31,9 +31,14 @@ class Context {
     int receiverCycles(const Player& p, const Vector2D& target) const;
     // The first cycle at which some opponent can reach the ball travelling from `from` with
     // `first_speed` toward `to` (checked at every cycle up to `steps`), or a large number.
-    // `margin_dist` extends opponents' reach (uncertainty of their positions).
+    // Each is credited his staleness, up to 3 cycles (uncertainty of his position).
     int opponentReach(const State& s, const Vector2D& from, const Vector2D& to, double first_speed,
                       int steps) const;
+    // For one opponent `o`: the first cycle k (1..steps, below `limit`) at which he, reacting
+    // `reaction` cycles late and credited `credit` cycles, reaches the ball travelling from
+    // `from` along the unit vector `dir` for at most `len` metres; else `limit`.
+    int pathReach(const Player& o, const Vector2D& from, const Vector2D& dir, double len,
+                  double first_speed, int steps, int limit, int reaction, int credit) const;
 
     // Reach estimates computed so far: the planner's unit of work. A budget in these units
     // stops the search at the same point in a live game and in its replay, which a CPU-time
