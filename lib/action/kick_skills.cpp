@@ -100,6 +100,21 @@ bool StopBall::execute(const WorldModel& world, CommandBuffer& commands) const {
     return true;
 }
 
+bool ClearBall::crossesOurGoalMouth(const Vector2D& from, const AngleDeg& dir, double length) {
+    // From the byline a clear "away from our goal" at a steep angle runs along the goal line,
+    // past the goal mouth: a gift to whoever waits there. Any point of the first `length`
+    // metres that is nearer our goal than the ball was, and within 20 m of it, rules the
+    // direction out.
+    const Vector2D goal(-ServerParam::PITCH_HALF_LENGTH, 0.0);
+    const double start = from.dist(goal);
+    const Vector2D u = Vector2D::polar2vector(1.0, dir);
+    for (double t = 2.0; t <= length; t += 2.0) {
+        const double d = (from + u * t).dist(goal);
+        if (d < 20.0 && d < start - 1.0) return true;
+    }
+    return false;
+}
+
 std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionContext& ctx) {
     if (!ctx.kickable()) return std::nullopt;
     const KickModel& km = ctx.kick();
@@ -109,6 +124,7 @@ std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionCon
     std::optional<std::pair<AngleDeg, KickSolution>> out;
     for (double d = -85.0; d <= 85.0; d += 5.0) {
         const AngleDeg dir(d);
+        if (crossesOurGoalMouth(from, dir)) continue;
         const auto s = km.maxSpeedToward(ctx.ball().vel, dir, rate);
         if (!s || *s < 0.3) continue;
         // Opponents near the line are likely to win it back.

@@ -55,6 +55,10 @@ struct ClearBall {
     // Chosen direction and kick; nullopt if not kickable.
     static std::optional<std::pair<AngleDeg, KickSolution>> plan(const ActionContext& ctx);
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
+    // Whether a ball kicked from `from` toward `dir` passes in front of our goal within
+    // `length` metres (the chain's passes use it too).
+    static bool crossesOurGoalMouth(const Vector2D& from, const AngleDeg& dir,
+                                    double length = 30.0);
 };
 
 }  // namespace ss2d

@@ -64,10 +64,71 @@ Vector2D GoalieMove::guardPoint(const Vector2D& ball, double depth, double goal_
     return p;
 }
 
+double GoalieMove::coverMargin(const Vector2D& ball, const Vector2D& g, const Reach& r) {
+    const double line = -ServerParam::PITCH_HALF_LENGTH;
+    double worst = 1e9;
+    for (double y = -r.goal_half_width + 0.3; y <= r.goal_half_width - 0.3 + 1e-9; y += 0.5) {
+        const Vector2D to = Vector2D(line, y) - ball;
+        if (to.r() < 1e-6) continue;
+        const Vector2D u = to / to.r();
+        // The ball k cycles after the kick against the goalie after k - 1 dashes (he sees the
+        // shot a cycle after it is kicked).
+        Vector2D b = ball;
+        double v = r.shot_speed, moved = 0.0, speed = 0.0, best = -1e9;
+        for (int k = 1; k <= 30; ++k) {
+            b += u * v;
+            v *= r.ball_decay;
+            if (b.x < line) break;
+            best = std::max(best, r.catch_reach + moved - b.dist(g));
+            speed = speed + r.dash_accel;
+            moved += speed;
+            speed *= r.player_decay;
+        }
+        worst = std::min(worst, best);
+    }
+    return worst;
+}
+
+Vector2D GoalieMove::coverPoint(const Vector2D& ball, double depth, const Reach& r) {
+    const Vector2D deep = guardPoint(ball, depth, r.goal_half_width);
+    const Vector2D to_ball = ball - deep;
+    const double len = to_ball.r();
+    if (len < 2.5) return deep;
+    const Vector2D u = to_ball / len;
+    // Out of the goal area's depth plus 3 m he leaves the goal to a pass across.
+    const double max_x = -ServerParam::PITCH_HALF_LENGTH + ServerParam::GOAL_AREA_LENGTH + 3.0;
+    Vector2D best = deep;
+    double best_margin = coverMargin(ball, deep, r);
+    // At most kMaxCoverShift out: further, a pass across leaves him stranded.
+    for (double t = 0.25; t <= std::min(len - 2.5, kMaxCoverShift) && best_margin < 0.0;
+         t += 0.25) {
+        const Vector2D p = deep + u * t;
+        if (p.x > max_x) break;
+        const double m = coverMargin(ball, p, r);
+        if (m > best_margin + 1e-9) {
+            best = p;
+            best_margin = m;
+        }
+    }
+    // Far from covering anyway (a central ball from 16 m): coming out gains little and leaves
+    // the goal to a pass or a dribble round him.
+    return best_margin >= kMaxShortfall ? best : deep;
+}
+
 bool GoalieMove::execute(const WorldModel& world, CommandBuffer& commands) const {
     if (!world.ball().known()) return false;
-    const Vector2D target =
-        guardPoint(world.ball().pos, depth, 0.5 * world.game().server_param.goal_width);
+    const ServerParam& sp = world.game().server_param;
+    const PlayerType& type = selfPlayerType(world);
+    const ActionContext ctx(world);
+    Reach r;
+    r.shot_speed = 0.9 * sp.ball_speed_max;
+    r.ball_decay = sp.ball_decay;
+    r.catch_reach = type.reliableCatchLength(sp);
+    r.dash_accel = std::min(ctx.player().dashAccelMagnitude(sp.max_dash_power, 0.0, 1.0),
+                            ctx.player().dashAccelMagnitude(sp.max_dash_power, 180.0, 1.0));
+    r.player_decay = ctx.player().decay();
+    r.goal_half_width = 0.5 * sp.goal_width;
+    const Vector2D target = coverPoint(world.ball().pos, depth, r);
     GoToOptions o;
     o.tolerance = tolerance;
     o.max_power = max_power;

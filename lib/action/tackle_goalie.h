@@ -33,8 +33,9 @@ struct GoalieCatch {
 };
 
 // The goalie stands on the bisector of the angle the posts make at the ball, `depth` metres
-// from the goal centre (less when the ball is near), stands square to the ball's line when
-// there (shots either side are forward or back dashes), and moves backward when faster.
+// from the goal centre (less when the ball is near; the guard point), or a little further out
+// where that leaves shots out of his reach (the cover point); square to the ball's line when
+// there (shots either side are forward or back dashes); moves backward when faster.
 struct GoalieMove {
     double depth = 4.0;
     double tolerance = 0.7;
@@ -42,6 +43,30 @@ struct GoalieMove {
 
     static Vector2D guardPoint(const Vector2D& ball, double depth,
                                double goal_half_width = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH);
+
+    // What the goalie can do against a shot, for coverPoint(): the shot's first speed and the
+    // ball's decay, his catch reach, and a full dash at the worse of the forward and back rates
+    // (standing square, a shot either side is one or the other) with his speed decay.
+    struct Reach {
+        double shot_speed = 2.7;
+        double ball_decay = 0.94;
+        double catch_reach = 1.2;
+        double dash_accel = 0.42;
+        double player_decay = 0.4;
+        double goal_half_width = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH;
+    };
+    // The guard point, or nearer the ball on the same bisector when from there some shot into
+    // the goal mouth passes out of his reach (a wide ball close in: at the depth rule the goalie
+    // hugs the line, metres from the near post). The deepest point on the bisector from which
+    // every shot is reachable; if none, the one with the least shortfall, unless that still
+    // leaves more than kMaxShortfall metres (then the guard point). Never more than
+    // kMaxCoverShift from the guard point, nor nearer the ball than 2.5 m, nor out of the goal
+    // area's depth plus 3 m.
+    static Vector2D coverPoint(const Vector2D& ball, double depth, const Reach& r);
+    static constexpr double kMaxShortfall = -0.5;
+    static constexpr double kMaxCoverShift = 2.0;  // metres from the guard point at most
+    // The worst shot's margin from goalie position `g` (< 0: some shot gets past him).
+    static double coverMargin(const Vector2D& ball, const Vector2D& g, const Reach& r);
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
 };
 

@@ -380,7 +380,10 @@ void SamplePlayer::trackLastTouch() {
     if (world().ball().pos_count > 1 || world().selfKickable()) return;
     double best = 1e9;
     for (const PlayerObject& p : world().players()) {
-        if (p.pos_count > 1 || p.side == Side::Neutral) continue;
+        // An opponent at the ball is looked at less than the ball: a few cycles old, his
+        // place still says he may have played it (and then a catch is no back pass).
+        const int max_count = p.side == world().self().side ? 1 : 3;
+        if (p.pos_count > max_count || p.side == Side::Neutral) continue;
         const bool tackled = p.tackling && p.dist_from_ball < game().server_param.tackle_dist;
         if (!world().kickableBy(p) && !tackled) continue;
         if (p.dist_from_ball < best) {
@@ -549,13 +552,17 @@ std::optional<Vector2D> SamplePlayer::markTarget() const {
     return std::nullopt;
 }
 
-bool SamplePlayer::goalieInterceptShot(CommandBuffer& commands) {
-    // A ball on its way into our goal: meet it where we can catch it first.
+bool SamplePlayer::headingIntoOurGoal() const {
     const BallObject& ball = world().ball();
     if (game().mode != PlayMode::PlayOn || ball.vel.x > -0.5) return false;
     const double t = (-ServerParam::PITCH_HALF_LENGTH - ball.pos.x) / ball.vel.x;
     const double y = ball.pos.y + ball.vel.y * t;
-    if (std::fabs(y) > 0.5 * game().server_param.goal_width + 2.0) return false;
+    return std::fabs(y) <= 0.5 * game().server_param.goal_width + 2.0;
+}
+
+bool SamplePlayer::goalieInterceptShot(CommandBuffer& commands) {
+    // A ball on its way into our goal: meet it where we can catch it first.
+    if (!headingIntoOurGoal()) return false;
     if (GoalieSave().execute(world(), commands)) {
         debugLog().text(DebugLog::kAction, "goalie save");
         return true;
@@ -712,7 +719,10 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     const bool in_our_area = ServerParam::inOurPenaltyArea(ball.pos.x, ball.pos.y);
     // Back-pass rule: a ball a teammate kicked to us may not be caught (indirect free kick for
     // them); it is played with the feet like any field player's ball.
-    const bool back_pass = last_touch_ours_ && game().server_param.back_passes;
+    // A ball on its way into our goal is caught whoever played it last: our guess of the last
+    // touch can be wrong (an opponent's kick seen late), and a free kick is better than a goal.
+    const bool back_pass =
+        last_touch_ours_ && game().server_param.back_passes && !headingIntoOurGoal();
     // Nor may the goalie who restarted play touch the ball again, catch included, before
     // somebody else has (free_kick_fault).
     if (!back_pass && ball.pos_count <= 1 && !restartLock() &&
@@ -722,6 +732,12 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     if (takeSetPlay(commands)) return;
     if (!back_pass && in_our_area && goalieInterceptShot(commands)) return;
     if (game().mode == PlayMode::PlayOn && in_our_area && ball.dist_from_self < 8.0) {
+        // At his feet (not to be caught) with an opponent coming: away at once. A goalie who
+        // dribbles or passes short in front of an empty goal is a goal.
+        if (world().selfKickable() && nearestOpponentToBall() < 10.0 && !restartLock() &&
+            ClearBall().execute(world(), commands)) {
+            return;
+        }
         if (playTheBall(commands)) return;
         // Out to a loose ball only when he gets there first of us, or when they would beat
         // our fastest field player to it and he would not be late: a goalie who follows his

@@ -61,6 +61,8 @@ class SamplePlayer final : public PlayerAgent {
     // Our ball, off the ball: a spot near home the holder can pass to (unmark.h), or home.
     Vector2D unmarkedPosition(const Vector2D& home);
     bool goalieInterceptShot(CommandBuffer& commands);
+    // The ball (in play) crosses our goal line between the posts, give or take 2 m.
+    bool headingIntoOurGoal() const;
     // The say message of this cycle (lib/comm), if we have something worth telling.
     void say(CommandBuffer& commands);
     double staminaToReport() const;

@@ -229,6 +229,31 @@ TEST(ClearBall, KicksHardAwayFromTheOpponentsLine) {
     EXPECT_GT(p->second.power, 90.0);
 }
 
+TEST(ClearBall, NeverAlongOurGoalLineFromTheByline) {
+    // A game's scene: by our byline, the ball rolling out behind him, them in front. The old
+    // clear went at 86 degrees, along the goal line past the mouth, and they scored from it.
+    Scene s;
+    s.self_pos = {-49.3, -16.3};
+    s.body = -160.0;
+    s.ball = {-50.06, -16.62};
+    s.ball_vel = {-0.52, 0.06};
+    for (const Vector2D& o : {Vector2D(-45.3, -21.4), Vector2D(-43.6, -9.3), Vector2D(-34.5, -15.3),
+                              Vector2D(-38.4, -1.5)}) {
+        s.opponents.push_back({o, {0.0, 0.0}, 180.0});
+    }
+    const auto p = ClearBall::plan(ActionContext(test::makeWorld(s)));
+    ASSERT_TRUE(p);
+    const Vector2D goal(-52.5, 0.0);
+    const double start = s.ball.dist(goal);
+    for (double t = 2.0; t <= 30.0; t += 1.0) {
+        const Vector2D q = s.ball + Vector2D::polar2vector(t, p->first);
+        EXPECT_FALSE(q.dist(goal) < 20.0 && q.dist(goal) < start - 1.0) << p->first.degree();
+    }
+    EXPECT_TRUE(ClearBall::crossesOurGoalMouth(s.ball, AngleDeg(85.0)));
+    EXPECT_FALSE(ClearBall::crossesOurGoalMouth(s.ball, AngleDeg(-60.0)));
+    EXPECT_FALSE(ClearBall::crossesOurGoalMouth({-30.0, 0.0}, AngleDeg(80.0)));
+}
+
 // ---------------------------------------------------------------- tackle, goalie
 
 TEST(TackleToward, TacklesOnlyWithAGoodChance) {
@@ -342,6 +367,34 @@ TEST(View, NarrowNearTheBallWideWhenLost) {
     EXPECT_EQ(chooseViewWidth(test::makeWorld(s)), ViewWidth::Normal);
     s.ball = {50.0, 30.0};
     EXPECT_EQ(chooseViewWidth(test::makeWorld(s)), ViewWidth::Wide);
+}
+
+TEST(Goalie, CoverPointLeavesNoShotOutOfReach) {
+    GoalieMove::Reach r;
+    // A ball straight in front and far: the depth rule's point already covers the mouth.
+    const Vector2D far(-30.0, 0.0);
+    EXPECT_NEAR(GoalieMove::coverPoint(far, 4.0, r).dist(GoalieMove::guardPoint(far, 4.0)), 0.0,
+                1e-9);
+    // Wide and close, where most goals against us were scored: the depth rule's point (1.2 m
+    // off the line, 3 m from the near post) lets shots past; the cover point, further out on
+    // the same bisector (at most kMaxCoverShift), leaves less of the mouth out of reach.
+    for (const Vector2D& b :
+         {Vector2D(-46.0, 11.0), Vector2D(-44.8, 11.7), Vector2D(-45.0, -12.0)}) {
+        const Vector2D deep = GoalieMove::guardPoint(b, 4.0);
+        const Vector2D cover = GoalieMove::coverPoint(b, 4.0, r);
+        const double before = GoalieMove::coverMargin(b, deep, r);
+        EXPECT_LT(before, 0.0) << b.x << " " << b.y;
+        EXPECT_GT(GoalieMove::coverMargin(b, cover, r), before + 0.1) << b.x << " " << b.y;
+        EXPECT_LT(cover.dist(b), deep.dist(b));
+        EXPECT_LE(cover.dist(deep), GoalieMove::kMaxCoverShift + 1e-9);
+        EXPECT_GT(cover.dist(b), 2.5);
+        // Still on the bisector.
+        const double a1 = (Vector2D(-52.5, 7.01) - b).th().degree();
+        const double a2 = (Vector2D(-52.5, -7.01) - b).th().degree();
+        const double ag = (cover - b).th().degree();
+        EXPECT_NEAR(std::fabs(AngleDeg(a1 - ag).degree()), std::fabs(AngleDeg(ag - a2).degree()),
+                    1e-6);
+    }
 }
 
 }  // namespace

@@ -219,6 +219,22 @@ TEST(PassGenerator, NoPassToOurGoalieNorIntoOurPenaltyArea) {
     EXPECT_TRUE(to_4);
 }
 
+TEST(PassGenerator, NoPassAcrossOurGoalMouth) {
+    Fixture f;
+    // Out by our byline: the man on the far side is open, but the ball would roll past the
+    // goal mouth to reach him; the man up the touchline gets his pass.
+    State s = f.holding(-50.0, -20.0);
+    s.ours.push_back(f.mate(3, -30.0, 12.0));   // across the mouth
+    s.ours.push_back(f.mate(4, -32.0, -28.0));  // up the line
+    const auto passes = run<PassGenerator>(s, f.ctx);
+    bool to_4 = false;
+    for (const auto& c : passes) {
+        EXPECT_NE(c.action.to, 3) << c.action.target.x << " " << c.action.target.y;
+        to_4 = to_4 || c.action.to == 4;
+    }
+    EXPECT_TRUE(to_4);
+}
+
 TEST(ChainSearch, TheWorkBudgetStopsTheSearchAtTheSamePointEveryTime) {
     const ServerParam sp;
     const PlayerType type = PlayerType::makeDefault(sp);

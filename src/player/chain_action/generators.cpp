@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 
+#include "action/kick_skills.h"
 #include "geom/angle_deg.h"
 
 namespace ss2d::chain {
@@ -156,6 +157,8 @@ void PassGenerator::generate(const State& s, const Context& ctx,
             if (ServerParam::inOurPenaltyArea(pt.pos.x, pt.pos.y, kOwnAreaPassMargin)) continue;
             const double dist = s.ball.dist(pt.pos);
             if (dist < 3.0 || dist > 40.0) continue;
+            // Nor across our goal mouth: cut out there, it is a shot against us.
+            if (ClearBall::crossesOurGoalMouth(s.ball, (pt.pos - s.ball).th(), dist)) continue;
             const int receiver = ctx.receiverCycles(r, pt.pos);
             // The fastest pass first: no sooner than the kick allows or the receiver arrives.
             const int fastest = ball.cyclesToTravel(kMaxKickSpeed, dist);
