@@ -7,7 +7,9 @@
 
 #include "action/action_context.h"
 #include "action/body_move.h"
+#include "physics/ball_model.h"
 #include "physics/catch_model.h"
+#include "physics/player_model.h"
 #include "physics/tackle_model.h"
 #include "protocol/command.h"
 
@@ -64,6 +66,24 @@ Vector2D GoalieMove::guardPoint(const Vector2D& ball, double depth, double goal_
     return p;
 }
 
+GoalieMove::Reach GoalieMove::Reach::of(const ServerParam& sp, const PlayerType& goalie) {
+    Reach r;
+    const BallModel bm(sp);
+    const PlayerModel pm(sp, goalie);
+    const double shot = 0.9 * sp.ball_speed_max;
+    const double dir = pm.dashDirRate(180.0) < pm.dashDirRate(0.0) ? 180.0 : 0.0;  // the worse
+    PlayerState s;
+    s.stamina = sp.stamina_max;
+    for (int k = 0; k <= kHorizon; ++k) {
+        r.shot_travel.push_back(bm.distanceAfter(shot, k));
+        r.moved.push_back(s.pos.r());
+        s = pm.dash(s, sp.max_dash_power, dir);
+    }
+    r.catch_reach = goalie.reliableCatchLength(sp);
+    r.goal_half_width = 0.5 * sp.goal_width;
+    return r;
+}
+
 double GoalieMove::coverMargin(const Vector2D& ball, const Vector2D& g, const Reach& r) {
     const double line = -ServerParam::PITCH_HALF_LENGTH;
     double worst = 1e9;
@@ -73,16 +93,12 @@ double GoalieMove::coverMargin(const Vector2D& ball, const Vector2D& g, const Re
         const Vector2D u = to / to.r();
         // The ball k cycles after the kick against the goalie after k - 1 dashes (he sees the
         // shot a cycle after it is kicked).
-        Vector2D b = ball;
-        double v = r.shot_speed, moved = 0.0, speed = 0.0, best = -1e9;
-        for (int k = 1; k <= 30; ++k) {
-            b += u * v;
-            v *= r.ball_decay;
+        double best = -1e9;
+        for (int k = 1; k <= Reach::kHorizon; ++k) {
+            const Vector2D b = ball + u * r.shot_travel[static_cast<std::size_t>(k)];
             if (b.x < line) break;
-            best = std::max(best, r.catch_reach + moved - b.dist(g));
-            speed = speed + r.dash_accel;
-            moved += speed;
-            speed *= r.player_decay;
+            best = std::max(best,
+                            r.catch_reach + r.moved[static_cast<std::size_t>(k - 1)] - b.dist(g));
         }
         worst = std::min(worst, best);
     }
@@ -117,17 +133,7 @@ Vector2D GoalieMove::coverPoint(const Vector2D& ball, double depth, const Reach&
 
 bool GoalieMove::execute(const WorldModel& world, CommandBuffer& commands) const {
     if (!world.ball().known()) return false;
-    const ServerParam& sp = world.game().server_param;
-    const PlayerType& type = selfPlayerType(world);
-    const ActionContext ctx(world);
-    Reach r;
-    r.shot_speed = 0.9 * sp.ball_speed_max;
-    r.ball_decay = sp.ball_decay;
-    r.catch_reach = type.reliableCatchLength(sp);
-    r.dash_accel = std::min(ctx.player().dashAccelMagnitude(sp.max_dash_power, 0.0, 1.0),
-                            ctx.player().dashAccelMagnitude(sp.max_dash_power, 180.0, 1.0));
-    r.player_decay = ctx.player().decay();
-    r.goal_half_width = 0.5 * sp.goal_width;
+    const Reach r = Reach::of(world.game().server_param, selfPlayerType(world));
     const Vector2D target = coverPoint(world.ball().pos, depth, r);
     GoToOptions o;
     o.tolerance = tolerance;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "action/action_context.h"
 #include "geom/angle_deg.h"
@@ -44,16 +45,17 @@ struct GoalieMove {
     static Vector2D guardPoint(const Vector2D& ball, double depth,
                                double goal_half_width = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH);
 
-    // What the goalie can do against a shot, for coverPoint(): the shot's first speed and the
-    // ball's decay, his catch reach, and a full dash at the worse of the forward and back rates
-    // (standing square, a shot either side is one or the other) with his speed decay.
+    // What the goalie can do against a shot, for coverPoint(), from the physics models: how
+    // far a shot (0.9 ball_speed_max) has gone k cycles after the kick, how far the goalie has
+    // got from rest after n full dashes at the worse of the forward and back rates (standing
+    // square, a shot either side is one or the other), his reliable catch length.
     struct Reach {
-        double shot_speed = 2.7;
-        double ball_decay = 0.94;
+        std::vector<double> shot_travel;  // [k]: metres after k cycles, k = 0..kHorizon
+        std::vector<double> moved;        // [n]: metres after n dashes
         double catch_reach = 1.2;
-        double dash_accel = 0.42;
-        double player_decay = 0.4;
         double goal_half_width = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH;
+        static constexpr int kHorizon = 30;
+        static Reach of(const ServerParam& sp, const PlayerType& goalie);
     };
     // The guard point, or nearer the ball on the same bisector when from there some shot into
     // the goal mouth passes out of his reach (a wide ball close in: at the depth rule the goalie

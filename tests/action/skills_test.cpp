@@ -370,7 +370,8 @@ TEST(View, NarrowNearTheBallWideWhenLost) {
 }
 
 TEST(Goalie, CoverPointLeavesNoShotOutOfReach) {
-    GoalieMove::Reach r;
+    const ServerParam sp;
+    const GoalieMove::Reach r = GoalieMove::Reach::of(sp, PlayerType::makeDefault(sp));
     // A ball straight in front and far: the depth rule's point already covers the mouth.
     const Vector2D far(-30.0, 0.0);
     EXPECT_NEAR(GoalieMove::coverPoint(far, 4.0, r).dist(GoalieMove::guardPoint(far, 4.0)), 0.0,
