@@ -107,6 +107,9 @@ bool ClearBall::crossesOurGoalMouth(const Vector2D& from, const AngleDeg& dir, d
     // direction out.
     const Vector2D goal(-ServerParam::PITCH_HALF_LENGTH, 0.0);
     const double start = from.dist(goal);
+    // No point of the path is nearer the goal than start - length: from far out (most of the
+    // chain's passes, a hot path) nothing to walk.
+    if (start - length >= 20.0) return false;
     const Vector2D u = Vector2D::polar2vector(1.0, dir);
     for (double t = 2.0; t <= length; t += 2.0) {
         const double d = (from + u * t).dist(goal);
