@@ -7,6 +7,7 @@ Touches are read from the players' kick and tackle counters, so a kick the serve
 (ball out of reach) is not one; a catch is a touch by the goalie.
 """
 
+import itertools
 import math
 import os
 import re
@@ -131,6 +132,29 @@ def touches(game: Game) -> List[Touch]:
     return out
 
 
+def turnovers(game: Game, side: str,
+              touch_list: Optional[List[Touch]] = None) -> List[Tuple[Touch, Touch, bool]]:
+    """Each time `side` lost the ball: (its last touch, the opponent's first touch, contested).
+    Contested: the opponent touched it within 2 cycles, in open play, less than 2 m from
+    where we did; both players at the ball, the kind of loss a better kick cannot prevent
+    (the server adds up kicks taken in the same cycle)."""
+    touch_list = touches(game) if touch_list is None else touch_list
+    # Both sides touching in one cycle: the side that had the ball first, then the other
+    # (the order touches() lists them in says nothing).
+    ordered: List[Touch] = []
+    for _, group in itertools.groupby(touch_list, key=lambda t: t.cycle):
+        holder = ordered[-1].side if ordered else None
+        ordered.extend(sorted(group, key=lambda t: t.side != holder))  # stable
+    out = []
+    for a, b in zip(ordered, ordered[1:]):
+        if a.side != side or b.side == side:
+            continue
+        restart = any(a.cycle < c <= b.cycle and m != "play_on" for c, m in game.modes)
+        near = math.hypot(b.x - a.x, b.y - a.y) < 2.0
+        out.append((a, b, not restart and b.cycle - a.cycle <= 2 and near))
+    return out
+
+
 def _goal_x(shooter_side: str) -> float:
     """The x of the goal the side attacks (left attacks +x)."""
     return PITCH_HALF_LENGTH if shooter_side == "l" else -PITCH_HALF_LENGTH
@@ -186,7 +210,8 @@ def _outcome(game: Game, touch_list: List[Touch], i: int, t: Touch) -> str:
 
 def summary(game: Game, side: str) -> Dict[str, float]:
     """Numbers for `side` (l or r): goals, shots, share of play_on with the ball in its own
-    third and in the opponent's, touches and tackles, the infringements it was called for."""
+    third and in the opponent's, touches and tackles, balls lost (turnovers()), the
+    infringements it was called for."""
     other = "r" if side == "l" else "l"
     ts = touches(game)
     sh = shots(game, ts)
@@ -196,6 +221,8 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     own = sum(1 for f in play if sign * f.ball[0] < -PITCH_HALF_LENGTH / 3.0)
     theirs = sum(1 for f in play if sign * f.ball[0] > PITCH_HALF_LENGTH / 3.0)
     goals = {s: sum(1 for _, m in game.modes if m == "goal_" + s) for s in "lr"}
+    third = PITCH_HALF_LENGTH / 3.0
+    lost = turnovers(game, side, ts)
 
     def called(*names):  # play modes named after the side that infringed
         return sum(1 for _, m in game.modes if m in {n + "_" + side for n in names})
@@ -210,6 +237,12 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         "kicks": sum(1 for t in ts if t.side == side and t.kind == "kick"),
         "tackles": sum(1 for t in ts if t.side == side and t.kind == "tackle"),
         "opp_tackles": sum(1 for t in ts if t.side == other and t.kind == "tackle"),
+        # Where the ball was lost, and where they got it: a ball lost in our third is a
+        # chance against us; the ball is often lost in midfield and won by them deeper.
+        "losses": len(lost),
+        "losses_own_third": sum(1 for a, _, _ in lost if sign * a.x < -third),
+        "opp_wins_own_third": sum(1 for _, b, _ in lost if sign * b.x < -third),
+        "contested_losses": sum(1 for _, _, c in lost if c),
         # Infringements by `side`; drop balls (a set play not taken in time) by either.
         "fouls": called("foul_charge", "foul_push"),
         "back_passes": called("back_pass"),

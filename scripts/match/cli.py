@@ -349,8 +349,9 @@ def cmd_report(argv: List[str]) -> int:
 
 
 ANALYSIS_COLUMNS = ("goals_for", "goals_against", "shots_for", "shots_against", "own_third",
-                    "their_third", "kicks", "tackles", "opp_tackles", "fouls", "back_passes",
-                    "kick_faults", "drop_balls")
+                    "their_third", "kicks", "tackles", "opp_tackles", "losses",
+                    "losses_own_third", "opp_wins_own_third", "contested_losses", "fouls",
+                    "back_passes", "kick_faults", "drop_balls")
 
 
 def cmd_analyze(argv: List[str]) -> int:

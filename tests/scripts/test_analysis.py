@@ -117,6 +117,31 @@ class TouchesAndShots(unittest.TestCase):
         self.assertEqual((right["fouls"], right["back_passes"]), (1, 0))
         self.assertEqual((left["drop_balls"], right["drop_balls"]), (1, 1))
 
+    def test_balls_lost_where_and_how(self):
+        with Log(scripted_game()) as g:
+            left = analysis.summary(g, "l")
+            right = analysis.summary(g, "r")
+        # l loses it at 2 (then the goal; r2 wins it at (-30, 5), in l's third) and at 8
+        # (l3 at (-30, 6), r9 next cycle 9.5 m away: not contested).
+        self.assertEqual((left["losses"], left["losses_own_third"], left["opp_wins_own_third"],
+                          left["contested_losses"]), (2, 1, 2, 0))
+        # r2's tackle at 7 is l3's the next cycle 1 m away: contested; r9's shot is caught.
+        self.assertEqual((right["losses"], right["losses_own_third"],
+                          right["opp_wins_own_third"], right["contested_losses"]), (2, 0, 0, 1))
+
+    def test_a_kick_by_both_in_one_cycle_is_lost_by_the_side_that_had_the_ball(self):
+        # l5 has the ball (kick at 2); at 3 r7 and l5 kick together (r7 listed first); r7
+        # kicks again at 4: l lost it once, contested; r never had it to lose.
+        def frame(c, lk, rk):
+            return show(c, (0.0, 0.0, 0.0, 0.0),
+                        [player("r", 7, 0.5, 0.5, kick=rk), player("l", 5, -0.5, 0, kick=lk)])
+        lines = ["(playmode 1 play_on)", frame(1, 0, 0), frame(2, 1, 0), frame(3, 2, 1),
+                 frame(4, 2, 2)]
+        with Log(lines) as g:
+            lost = analysis.turnovers(g, "l")
+            self.assertEqual([(a.cycle, b.cycle, c) for a, b, c in lost], [(3, 3, True)])
+            self.assertEqual(analysis.turnovers(g, "r"), [])
+
     def test_team_names_give_the_side(self):
         with Log(scripted_game()) as g:
             self.assertEqual(analysis.side_of_team(g, "helios"), "r")
