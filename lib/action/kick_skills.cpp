@@ -118,6 +118,17 @@ bool ClearBall::crossesOurGoalMouth(const Vector2D& from, const AngleDeg& dir, d
     return false;
 }
 
+bool ClearBall::leavesOverTouchline(const Vector2D& from, const AngleDeg& dir, double roll,
+                                    double before_x) {
+    const Vector2D u = Vector2D::polar2vector(1.0, dir);
+    if (std::fabs(u.y) < 1e-6) return false;
+    const double line = u.y > 0.0 ? ServerParam::PITCH_HALF_WIDTH : -ServerParam::PITCH_HALF_WIDTH;
+    const double t = (line - from.y) / u.y;  // along the path to that touchline
+    if (t < 0.0 || t > roll) return false;
+    const double x = from.x + u.x * t;
+    return std::fabs(x) < ServerParam::PITCH_HALF_LENGTH && x < before_x;
+}
+
 std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionContext& ctx) {
     if (!ctx.kickable()) return std::nullopt;
     const KickModel& km = ctx.kick();
@@ -139,8 +150,13 @@ std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionCon
             const double off = std::fabs((rel.th() - dir).degree());
             if (off < 25.0) block = std::max(block, (1.0 - off / 25.0) * (1.0 - dist / 35.0));
         }
-        // Toward the touchline from near our goal is as good as forward.
-        const double score = *s * (1.0 - block) + 0.3 * std::cos(dir.radian());
+        // Toward the touchline from near our goal is as good as forward, so long as the ball
+        // stays in: over the touchline in our half it is their kick-in there (7.5 a game in
+        // our third against helios-base before this rule), so only as a last resort.
+        double score = *s * (1.0 - block) + 0.3 * std::cos(dir.radian());
+        if (leavesOverTouchline(from, dir, ctx.ballModel().rollDistance(*s), 0.0)) {
+            score -= kOverTouchlinePenalty;
+        }
         if (score > best) {
             const Vector2D u = Vector2D::polar2vector(std::max(0.0, *s - 1e-6), dir);
             if (auto k = km.commandFor(ctx.ball().vel, u, ctx.self().body, rate)) {

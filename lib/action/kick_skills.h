@@ -50,7 +50,7 @@ struct StopBall {
 };
 
 // Clear the ball: the fastest kick in a direction away from our goal that keeps clear of
-// opponents.
+// opponents and, from our half, does not roll out over the touchline there.
 struct ClearBall {
     // Chosen direction and kick; nullopt if not kickable.
     static std::optional<std::pair<AngleDeg, KickSolution>> plan(const ActionContext& ctx);
@@ -59,6 +59,11 @@ struct ClearBall {
     // `length` metres (the chain's passes use it too).
     static bool crossesOurGoalMouth(const Vector2D& from, const AngleDeg& dir,
                                     double length = 30.0);
+    // Whether a ball kicked from `from` toward `dir`, rolling `roll` metres in all, crosses a
+    // touchline before it stops, at an x behind `before_x`.
+    static bool leavesOverTouchline(const Vector2D& from, const AngleDeg& dir, double roll,
+                                    double before_x);
+    static constexpr double kOverTouchlinePenalty = 2.0;  // a full-speed kick scores ~2.7
 };
 
 }  // namespace ss2d

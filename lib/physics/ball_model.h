@@ -74,6 +74,8 @@ class BallModel {
     double travelFactor(int n) const;
     // Distance covered in n steps by a ball whose first moved speed is `first_speed`.
     double distanceAfter(double first_speed, int n) const { return first_speed * travelFactor(n); }
+    // How far a ball rolls in all before it stops (the limit of distanceAfter).
+    double rollDistance(double first_speed) const { return first_speed / (1.0 - decay_); }
     double speedAfter(double first_speed, int n) const { return first_speed * decayPow(n); }
     Vector2D velAfter(const Vector2D& vel, int n) const { return vel * decayPow(n); }
     Vector2D posAfter(const Vector2D& pos, const Vector2D& vel, int n) const {

@@ -254,6 +254,36 @@ TEST(ClearBall, NeverAlongOurGoalLineFromTheByline) {
     EXPECT_FALSE(ClearBall::crossesOurGoalMouth({-30.0, 0.0}, AngleDeg(80.0)));
 }
 
+TEST(ClearBall, LeavesOverTouchlineWhereThePathMeetsIt) {
+    // From (-30, 30) at 60 degrees the path meets y = 34 after 4 / sin 60 = 4.62 m, at
+    // x = -30 + 4.62 cos 60 = -27.7: our half.
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(60.0), 45.0, 0.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(60.0), 4.5, 0.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(60.0), 45.0, -28.0));
+    // Along the touchline it never gets there; away from it, the far one is 64 m off.
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(0.0), 45.0, 0.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(-60.0), 45.0, 0.0));
+    // From upfield it crosses in their half: a kick-in there is no gift.
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({10.0, 30.0}, AngleDeg(60.0), 45.0, 0.0));
+}
+
+TEST(ClearBall, StaysInPlayByOurTouchline) {
+    // By the touchline in our half, facing it, with opponents in front and inside him: the
+    // fastest free direction is out over the touchline next to him (their kick-in there).
+    Scene s;
+    s.self_pos = {-30.0, 31.0};
+    s.body = 60.0;
+    s.ball = {-29.6, 31.6};
+    for (const Vector2D& o : {Vector2D(-22.0, 30.0), Vector2D(-24.0, 24.0), Vector2D(-30.0, 22.0)}) {
+        s.opponents.push_back({o, {0.0, 0.0}, 180.0});
+    }
+    const auto p = ClearBall::plan(ActionContext(test::makeWorld(s)));
+    ASSERT_TRUE(p);
+    const ServerParam sp;
+    EXPECT_FALSE(ClearBall::leavesOverTouchline(s.ball, p->first, 2.7 / (1.0 - sp.ball_decay), 0.0))
+        << p->first.degree();
+}
+
 // ---------------------------------------------------------------- tackle, goalie
 
 TEST(TackleToward, TacklesOnlyWithAGoodChance) {
