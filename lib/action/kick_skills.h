@@ -63,7 +63,8 @@ struct ClearBall {
     // touchline before it stops, at an x behind `before_x`.
     static bool leavesOverTouchline(const Vector2D& from, const AngleDeg& dir, double roll,
                                     double before_x);
-    static constexpr double kOverTouchlinePenalty = 2.0;  // a full-speed kick scores ~2.7
+    // A direction's score is about its speed (up to 2.7) plus at most 0.3 for going forward.
+    static constexpr double kOverTouchlinePenalty = 2.0;
 };
 
 }  // namespace ss2d

@@ -218,10 +218,10 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     sign = 1.0 if side == "l" else -1.0  # x toward the opponent goal
     play = [f for f in game.frames if f.mode == "play_on"]
     n = max(1, len(play))
-    own = sum(1 for f in play if sign * f.ball[0] < -PITCH_HALF_LENGTH / 3.0)
-    theirs = sum(1 for f in play if sign * f.ball[0] > PITCH_HALF_LENGTH / 3.0)
-    goals = {s: sum(1 for _, m in game.modes if m == "goal_" + s) for s in "lr"}
     third = PITCH_HALF_LENGTH / 3.0
+    own = sum(1 for f in play if sign * f.ball[0] < -third)
+    theirs = sum(1 for f in play if sign * f.ball[0] > third)
+    goals = {s: sum(1 for _, m in game.modes if m == "goal_" + s) for s in "lr"}
     lost = turnovers(game, side, ts)
 
     def called(*names):  # play modes named after the side that infringed
