@@ -30,7 +30,8 @@ done
 [ -n "$server" ] && [ -x "$server" ] || { echo "record_fixtures.sh: no rcssserver (use --server or RCSSSERVER)" >&2; exit 2; }
 
 work="$(mktemp -d)"
-trap 'kill $(jobs -p) 2>/dev/null; rm -rf "$work"' EXIT
+# After the waits there are no jobs left: kill fails, and under set -e that was the exit status.
+trap 'kill $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
 mkdir -p "$work/home" "$work/logs"
 RCSS_CONF_DIR="$work/home" HOME="$work/home" "$server" server::port=$port server::coach_port=$((port + 1)) \
     server::olcoach_port=$((port + 2)) server::synch_mode=true server::auto_mode=true \

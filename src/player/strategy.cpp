@@ -1,5 +1,7 @@
 #include "strategy.h"
 
+#include <algorithm>
+
 namespace ss2d {
 
 namespace fs = formation_situation;
@@ -88,7 +90,15 @@ Vector2D Strategy::homePosition(const WorldModel& wm, int unum) const {
     if (!f) f = set_.find(fs::kNormalDefense);
     const Vector2D ball =
         name == fs::kBeforeKickOff || !wm.ball().known() ? Vector2D(0.0, 0.0) : wm.ball().pos;
-    return f->position(unum, ball);
+    const Vector2D home = f->position(unum, ball);
+    return name == fs::kNormalDefense ? compactDefence(role(unum), home, ball) : home;
+}
+
+Vector2D Strategy::compactDefence(const std::string& role, const Vector2D& home,
+                                  const Vector2D& ball) {
+    const bool midfield_or_forward = role == "OH" || role == "SH" || role == "SF" || role == "CF";
+    if (!midfield_or_forward || ball.x >= 0.0) return home;
+    return Vector2D(std::min(home.x, ball.x + kCompactAhead), home.y);
 }
 
 const std::string& Strategy::role(int unum) const {
