@@ -132,19 +132,63 @@ def touches(game: Game) -> List[Touch]:
     return out
 
 
+def _in_play_order(touch_list: List[Touch]) -> List[Touch]:
+    """Both sides touching in one cycle: the side that had the ball first, then the other
+    (the order touches() lists them in says nothing)."""
+    ordered: List[Touch] = []
+    for _, group in itertools.groupby(touch_list, key=lambda t: t.cycle):
+        holder = ordered[-1].side if ordered else None
+        ordered.extend(sorted(group, key=lambda t: t.side != holder))  # stable
+    return ordered
+
+
+def possessions(game: Game, side: str,
+                touch_list: Optional[List[Touch]] = None) -> List[List[Touch]]:
+    """The spells of `side`'s touches between two of the other side's, in play order."""
+    out: List[List[Touch]] = []
+    run: List[Touch] = []
+    for t in _in_play_order(touches(game) if touch_list is None else touch_list):
+        if t.side == side:
+            run.append(t)
+        elif run:
+            out.append(run)
+            run = []
+    if run:
+        out.append(run)
+    return out
+
+
+def team_depth(game: Game, side: str, touch_list: Optional[List[Touch]] = None
+               ) -> Tuple[float, float]:
+    """Mean x (toward the opponent goal) of `side`'s field players in play_on, while its
+    side touched the ball last and while the other did: how far up the team stands with the
+    ball and without it."""
+    touch_list = touches(game) if touch_list is None else touch_list
+    sign = 1.0 if side == "l" else -1.0
+    sums = {True: [0.0, 0], False: [0.0, 0]}
+    i, last = 0, None
+    for f in game.frames:
+        while i < len(touch_list) and touch_list[i].cycle <= f.cycle:
+            last = touch_list[i].side
+            i += 1
+        if f.mode != "play_on" or last is None:
+            continue
+        xs = [sign * p.x for (s, _), p in f.players.items() if s == side and not p.goalie]
+        if xs:
+            acc = sums[last == side]
+            acc[0] += sum(xs) / len(xs)
+            acc[1] += 1
+    mean = {k: (v[0] / v[1] if v[1] else 0.0) for k, v in sums.items()}
+    return mean[True], mean[False]
+
+
 def turnovers(game: Game, side: str,
               touch_list: Optional[List[Touch]] = None) -> List[Tuple[Touch, Touch, bool]]:
     """Each time `side` lost the ball: (its last touch, the opponent's first touch, contested).
     Contested: the opponent touched it within 2 cycles, in open play, less than 2 m from
     where we did; both players at the ball, the kind of loss a better kick cannot prevent
     (the server adds up kicks taken in the same cycle)."""
-    touch_list = touches(game) if touch_list is None else touch_list
-    # Both sides touching in one cycle: the side that had the ball first, then the other
-    # (the order touches() lists them in says nothing).
-    ordered: List[Touch] = []
-    for _, group in itertools.groupby(touch_list, key=lambda t: t.cycle):
-        holder = ordered[-1].side if ordered else None
-        ordered.extend(sorted(group, key=lambda t: t.side != holder))  # stable
+    ordered = _in_play_order(touches(game) if touch_list is None else touch_list)
     out = []
     for a, b in zip(ordered, ordered[1:]):
         if a.side != side or b.side == side:
@@ -210,8 +254,9 @@ def _outcome(game: Game, touch_list: List[Touch], i: int, t: Touch) -> str:
 
 def summary(game: Game, side: str) -> Dict[str, float]:
     """Numbers for `side` (l or r): goals, shots, share of play_on with the ball in its own
-    third and in the opponent's, touches and tackles, balls lost (turnovers()), the
-    infringements it was called for."""
+    third and in the opponent's, touches and tackles, balls lost (turnovers()), possessions
+    (possessions()) and the team's depth (team_depth()), the infringements it was called
+    for."""
     other = "r" if side == "l" else "l"
     ts = touches(game)
     sh = shots(game, ts)
@@ -223,6 +268,8 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     theirs = sum(1 for f in play if sign * f.ball[0] > third)
     goals = {s: sum(1 for _, m in game.modes if m == "goal_" + s) for s in "lr"}
     lost = turnovers(game, side, ts)
+    spells = possessions(game, side, ts)
+    depth_with, depth_without = team_depth(game, side, ts)
 
     def called(*names):  # play modes named after the side that infringed
         return sum(1 for _, m in game.modes if m in {n + "_" + side for n in names})
@@ -243,6 +290,14 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         "losses_own_third": sum(1 for a, _, _ in lost if sign * a.x < -third),
         "opp_wins_own_third": sum(1 for _, b, _ in lost if sign * b.x < -third),
         "contested_losses": sum(1 for _, _, c in lost if c),
+        # Spells of possession, and the share of them that got the ball into their third;
+        # where the team stands with the ball and without it (against helios-base our side
+        # stood 11 m deeper with the ball in midfield than theirs did).
+        "possessions": len(spells),
+        "poss_to_their_third": (sum(1 for r in spells if any(sign * t.x > third for t in r))
+                                / max(1, len(spells))),
+        "depth_with_ball": depth_with,
+        "depth_without_ball": depth_without,
         # Infringements by `side`; drop balls (a set play not taken in time) by either.
         "fouls": called("foul_charge", "foul_push"),
         "back_passes": called("back_pass"),

@@ -129,6 +129,27 @@ class TouchesAndShots(unittest.TestCase):
         self.assertEqual((right["losses"], right["losses_own_third"],
                           right["opp_wins_own_third"], right["contested_losses"]), (2, 0, 0, 1))
 
+    def test_possessions_and_depth(self):
+        with Log(scripted_game()) as g:
+            left = analysis.summary(g, "l")
+            right = analysis.summary(g, "r")
+            spells = analysis.possessions(g, "l")
+        # l: l9 at 2 (from x = 40, their third), l3 at 8, then the goalie's catch and l3's
+        # kick from beside him (both at the ball's x before them, -45 and -47.3).
+        self.assertEqual([[t.cycle for t in r] for r in spells], [[2], [8], [11, 12]])
+        self.assertEqual(left["possessions"], 3)
+        self.assertAlmostEqual(left["poss_to_their_third"], 1 / 3)
+        # r: r2's tackle at (-30, 5) and r9's shot from (-39.5, 5), both in l's third.
+        self.assertEqual((right["possessions"], right["poss_to_their_third"]), (2, 1.0))
+        # Field players' mean x, toward the opponent goal, by who touched last (goalies out;
+        # nothing before the first touch, nothing outside play_on). l with the ball at 2, 3,
+        # 6, 8, 11, 12: 39.6, 40, -29 (three times), 28; without it at 7, 9, 10: -29.
+        self.assertAlmostEqual(left["depth_with_ball"], (39.6 + 40 - 3 * 29 + 28) / 6)
+        self.assertAlmostEqual(left["depth_without_ball"], -29.0)
+        # r (x negated): r2 alone at -30 in frames 2 and 3, then r2 and r9 at 30.5 and 39.
+        self.assertAlmostEqual(right["depth_with_ball"], 34.75)
+        self.assertAlmostEqual(right["depth_without_ball"], (-60.0 + 4 * 34.75) / 6)
+
     def test_a_kick_by_both_in_one_cycle_is_lost_by_the_side_that_had_the_ball(self):
         # l5 has the ball (kick at 2); at 3 r7 and l5 kick together (r7 listed first); r7
         # kicks again at 4: l lost it once, contested; r never had it to lose.
