@@ -28,7 +28,7 @@ class Strategy {
     // Defending in our half, a midfielder or forward (roles OH, SH, SF, CF) stands no more than
     // kCompactAhead metres upfield of the ball, whatever the formation says: the balls our
     // clears and tackles send into midfield are then ours to win back, not theirs. Against
-    // helios-base it conceded 7.9 goals a game over 20 games (7.7 over 50 with three close
+    // helios-base it conceded 7.9 goals a game over 30 games (7.7 over 60 with three close
     // variants), 8.9 over 20 without: a small gain, in the noise of a 10-game run.
     static constexpr double kCompactAhead = 8.0;
     static Vector2D compactDefence(const std::string& role, const Vector2D& home,
