@@ -68,12 +68,8 @@ void SamplePlayer::lookAtBall(CommandBuffer& commands) {
     NeckBallAndPlayers().execute(world(), commands);
 }
 
-bool SamplePlayer::isDefenderRole(const std::string& role) {
-    return role == "CB" || role == "SB" || role == "DH";
-}
-
 bool SamplePlayer::isDefender() const {
-    return isDefenderRole(strategy_.role(game().unum));
+    return Strategy::isDefenderRole(strategy_.role(game().unum));
 }
 
 int SamplePlayer::unumOf(const InterceptResult& r) const {
@@ -534,7 +530,7 @@ std::optional<Vector2D> SamplePlayer::markTarget() const {
     std::vector<MarkCandidate> markers;
     for (int u = 2; u <= 11; ++u) {
         const std::string& role = strategy_.role(u);
-        const double range = isDefenderRole(role) ? 15.0 : role == "OH" ? 10.0 : 0.0;
+        const double range = Strategy::isDefenderRole(role) ? 15.0 : role == "OH" ? 10.0 : 0.0;
         if (range <= 0.0 || u == presser) continue;
         markers.push_back({u, strategy_.homePosition(world(), u), range});
     }

@@ -27,8 +27,7 @@ class SamplePlayer final : public PlayerAgent {
 
   private:
     bool goalie() const { return config().goalie; }
-    // Back line and holding midfield (CB, SB, DH): they keep goal-side.
-    static bool isDefenderRole(const std::string& role);
+    // Our role is a defender's (Strategy::isDefenderRole): he keeps goal-side.
     bool isDefender() const;
     // The uniform number of an intercept table entry's player (0 when unknown).
     int unumOf(const InterceptResult& r) const;

@@ -94,10 +94,14 @@ Vector2D Strategy::homePosition(const WorldModel& wm, int unum) const {
     return name == fs::kNormalDefense ? compactDefence(role(unum), home, ball) : home;
 }
 
+bool Strategy::isDefenderRole(const std::string& role) {
+    return role == "CB" || role == "SB" || role == "DH";
+}
+
 Vector2D Strategy::compactDefence(const std::string& role, const Vector2D& home,
                                   const Vector2D& ball) {
-    const bool midfield_or_forward = role == "OH" || role == "SH" || role == "SF" || role == "CF";
-    if (!midfield_or_forward || ball.x >= 0.0) return home;
+    // The reader accepts only the eight roles: the rest are midfielders and forwards.
+    if (role == "G" || isDefenderRole(role) || ball.x >= 0.0) return home;
     return Vector2D(std::min(home.x, ball.x + kCompactAhead), home.y);
 }
 

@@ -25,6 +25,9 @@ class Strategy {
     // The role of `unum` in the normal formation ("G", "CB", "SB", "DH", "OH", "SH", "SF", "CF").
     const std::string& role(int unum) const;
 
+    // Back line and holding midfield (CB, SB, DH): they keep goal-side of the attackers.
+    static bool isDefenderRole(const std::string& role);
+
     // Defending in our half, a midfielder or forward (roles OH, SH, SF, CF) stands no more than
     // kCompactAhead metres upfield of the ball, whatever the formation says: the balls our
     // clears and tackles send into midfield are then ours to win back, not theirs. Against
