@@ -162,8 +162,9 @@ def team_depth(game: Game, side: str, touch_list: Optional[List[Touch]] = None
                ) -> Tuple[float, float]:
     """Mean x (toward the opponent goal) of `side`'s field players in play_on, while its
     side touched the ball last and while the other did: how far up the team stands with the
-    ball and without it."""
-    touch_list = touches(game) if touch_list is None else touch_list
+    ball and without it. In a cycle both sides touched, the last is the side that took it
+    (the play order of possessions() and turnovers())."""
+    touch_list = _in_play_order(touches(game) if touch_list is None else touch_list)
     sign = 1.0 if side == "l" else -1.0
     sums = {True: [0.0, 0], False: [0.0, 0]}
     i, last = 0, None

@@ -163,6 +163,18 @@ class TouchesAndShots(unittest.TestCase):
             self.assertEqual([(a.cycle, b.cycle, c) for a, b, c in lost], [(3, 3, True)])
             self.assertEqual(analysis.turnovers(g, "r"), [])
 
+    def test_depth_in_a_cycle_both_kicked_counts_for_the_side_that_took_the_ball(self):
+        # As above, with l5 stepping back 1 m a frame (x = -1 - c): l has the ball in frame 2
+        # only; from the shared kick at 3 it is r's (listed first, r7 would otherwise leave
+        # frame 3 to l).
+        def frame(c, lk, rk):
+            return show(c, (0.0, 0.0, 0.0, 0.0),
+                        [player("r", 7, 0.5, 0.5, kick=rk), player("l", 5, -1.0 - c, 0, kick=lk)])
+        lines = ["(playmode 1 play_on)", frame(1, 0, 0), frame(2, 1, 0), frame(3, 2, 1),
+                 frame(4, 2, 2)]
+        with Log(lines) as g:
+            self.assertEqual(analysis.team_depth(g, "l"), (-3.0, (-4.0 - 5.0) / 2))
+
     def test_team_names_give_the_side(self):
         with Log(scripted_game()) as g:
             self.assertEqual(analysis.side_of_team(g, "helios"), "r")
