@@ -1069,6 +1069,11 @@ RefereeInfo classifyRefereeMessage(std::string_view text) {
         }
         info.event = p.event;
         info.side = sideFromChar(s);
+        // The server announces its after-goal mode with this message alone (never "goal_l"),
+        // and only in that mode may players move to their kick-off places.
+        if (p.event == RefereeEvent::Goal) {
+            info.play_mode = info.side == Side::Left ? PlayMode::GoalLeft : PlayMode::GoalRight;
+        }
         return info;
     }
     info.event = RefereeEvent::Other;

@@ -123,6 +123,7 @@ TEST(SexpHelpers, KeywordAndRefereeClassification) {
     const auto g = classifyRefereeMessage("goal_l_12");
     EXPECT_EQ(g.event, RefereeEvent::Goal);
     EXPECT_EQ(*g.number, 12);
+    EXPECT_EQ(g.play_mode, PlayMode::GoalLeft);
     EXPECT_EQ(classifyRefereeMessage("goal_l_").event, RefereeEvent::Other);
     EXPECT_EQ(classifyRefereeMessage("goal_x_1").event, RefereeEvent::Other);
     EXPECT_EQ(classifyRefereeMessage("goal_l").event, RefereeEvent::PlayMode);

@@ -281,7 +281,11 @@ TEST(ParsePlayer, HearRefereeEvents) {
     EXPECT_EQ(goal.event, RefereeEvent::Goal);
     EXPECT_EQ(goal.event_side, Side::Left);
     EXPECT_EQ(*goal.event_number, 1);
-    EXPECT_FALSE(goal.play_mode.has_value());
+    // The after-goal play mode is announced by this message only (rcssserver sends no
+    // "goal_l"): it must set the mode, or the team never moves to its kick-off places.
+    ASSERT_TRUE(goal.play_mode.has_value());
+    EXPECT_EQ(*goal.play_mode, PlayMode::GoalLeft);
+    EXPECT_EQ(*parseAs<HearMessage>("(hear 100 referee goal_r_3)").play_mode, PlayMode::GoalRight);
     auto yc = parseAs<HearMessage>("(hear 200 referee yellow_card_r_5)");
     EXPECT_EQ(yc.event, RefereeEvent::YellowCard);
     EXPECT_EQ(yc.event_side, Side::Right);

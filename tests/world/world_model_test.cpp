@@ -23,6 +23,12 @@ TEST(WorldModel, GameStateAndOurFrameFromTheMessages) {
     EXPECT_DOUBLE_EQ(w.toTeamFrameDir(30.0), -150.0);
     feed(w, "(hear 0 referee kick_off_l)");
     EXPECT_EQ(w.game().mode, PlayMode::KickOffLeft);
+    // After a goal the server says only "goal_r_1": that is its after-goal mode, in which the
+    // players move to their kick-off places, and it carries the score.
+    feed(w, "(hear 0 referee play_on)");
+    feed(w, "(hear 120 referee goal_r_1)");
+    EXPECT_EQ(w.game().mode, PlayMode::GoalRight);
+    EXPECT_EQ(w.game().our_score, 1);
 }
 
 TEST(WorldModel, ASeeBeforeItsSenseBodyStepsTheWorldOnlyOnce) {
