@@ -63,8 +63,7 @@ double GoToPoint::powerCap(const PlayerModel& pm, const ServerParam& sp,
     double cap = opt_.max_power;
     // With the half's stamina capacity spent nothing comes back: the floor protected the
     // recovery, which no longer matters, so what is left is there to be used.
-    const bool capacity_spent =
-        sp.stamina_capacity >= 0.0 && s.capacity < sp.stamina_inc_max;
+    const bool capacity_spent = sp.stamina_capacity >= 0.0 && s.capacity < sp.stamina_inc_max;
     if (floor > 0.0 && !capacity_spent && s.stamina - cap < floor) {
         // Spend no more than the recovery gives back each cycle.
         cap = std::min(cap, std::max(0.0, pm.stamina().sustainableNeed(s)));

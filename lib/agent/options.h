@@ -1,12 +1,11 @@
 #pragma once
 
+#include <boost/program_options/options_description.hpp>
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <boost/program_options/options_description.hpp>
 
 namespace ss2d {
 

@@ -77,8 +77,8 @@ double KickModel::noiseMax(double power, const Vector2D& player_pos, AngleDeg bo
 }
 
 std::optional<KickSolution> KickModel::commandFor(const Vector2D& ball_vel,
-                                                 const Vector2D& target_vel, AngleDeg body,
-                                                 double rate) const {
+                                                  const Vector2D& target_vel, AngleDeg body,
+                                                  double rate) const {
     if (!(rate > 0.0) || !ball_vel.isValid() || !target_vel.isValid()) return std::nullopt;
     if (target_vel.r() > ball_.speedMax() + kRangeEps) return std::nullopt;
     const Vector2D a = target_vel - ball_vel;

@@ -76,7 +76,7 @@ class KickModel {
     // velocity then is target_vel * ball_decay). nullopt if the rate is 0, the
     // target is faster than ball_speed_max, or it needs more than maxAccel(rate).
     std::optional<KickSolution> commandFor(const Vector2D& ball_vel, const Vector2D& target_vel,
-                                          AngleDeg body, double rate) const;
+                                           AngleDeg body, double rate) const;
     // Fastest moved speed one kick can give towards absolute direction `dir`
     // (ball_speed_max included); nullopt if that direction cannot be reached.
     std::optional<double> maxSpeedToward(const Vector2D& ball_vel, AngleDeg dir, double rate) const;

@@ -90,8 +90,8 @@ void SampleCoach::decide(std::vector<std::string>& commands) {
     // when the others run dry (the stamina capacity of the second half).
     if (stoppage && g.time.cycle >= normal_end * 7 / 10 && g.time.cycle < normal_end &&
         subs_ < g.player_param.subs_max && g.time.cycle - last_sub_cycle_ > 5) {
-        if (const auto sub = chooseSubstitute(world(), fresh_since_, used_for_subs_,
-                                              g.time.cycle)) {
+        if (const auto sub =
+                chooseSubstitute(world(), fresh_since_, used_for_subs_, g.time.cycle)) {
             commands.push_back(command::changePlayerType(sub->unum, sub->type));
             ++subs_;
             last_sub_cycle_ = g.time.cycle;
@@ -99,8 +99,8 @@ void SampleCoach::decide(std::vector<std::string>& commands) {
             if (sub->type >= 0 && sub->type < static_cast<int>(used_for_subs_.size())) {
                 ++used_for_subs_[static_cast<std::size_t>(sub->type)];
             }
-            debugLog().text(DebugLog::kTeam, "substitute " + std::to_string(sub->unum) +
-                                                 " type " + std::to_string(sub->type));
+            debugLog().text(DebugLog::kTeam, "substitute " + std::to_string(sub->unum) + " type " +
+                                                 std::to_string(sub->type));
         }
     }
     if (!types_assigned_ && g.mode == PlayMode::BeforeKickOff && g.player_types.received(1)) {

@@ -46,7 +46,7 @@ class SampleCoach final : public CoachAgent {
     bool graphic_sent_ = false;
     int subs_ = 0;
     int last_sub_cycle_ = -1000;
-    std::array<int, 12> fresh_since_{};   // cycle of each unum's last substitution
+    std::array<int, 12> fresh_since_{};    // cycle of each unum's last substitution
     std::array<int, 64> used_for_subs_{};  // substitutions made with each type (ids < 64)
 };
 

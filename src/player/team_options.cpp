@@ -1,8 +1,7 @@
 #include "team_options.h"
 
-#include <sstream>
-
 #include <boost/program_options.hpp>
+#include <sstream>
 
 namespace ss2d {
 
@@ -55,15 +54,16 @@ bool TeamOptions::validate(std::string* error) const {
     if (chain.max_nodes < 1 || chain.max_nodes > 20000) {
         return fail("--chain-nodes must be in 1..20000");
     }
-    if (!(chain.max_ms >= 0.1 && chain.max_ms <= 80.0)) return fail("--chain-ms must be in 0.1..80");
+    if (!(chain.max_ms >= 0.1 && chain.max_ms <= 80.0))
+        return fail("--chain-ms must be in 0.1..80");
     if (chain.max_work < 100 || chain.max_work > 10000000) {
         return fail("--chain-work must be in 100..10000000");
     }
     if (generators.empty()) return fail("--chain-generators names none");
     std::string unknown;
     if (!chain::makeGenerators(generators, &unknown)) {
-        return fail("--chain-generators: unknown generator '" + unknown + "' (known: " +
-                    joined(chain::generatorNames()) + ")");
+        return fail("--chain-generators: unknown generator '" + unknown +
+                    "' (known: " + joined(chain::generatorNames()) + ")");
     }
     return true;
 }

@@ -1,9 +1,8 @@
 #pragma once
 
+#include <boost/program_options/options_description.hpp>
 #include <string>
 #include <vector>
-
-#include <boost/program_options/options_description.hpp>
 
 #include "chain_action/chain_search.h"
 

@@ -81,7 +81,6 @@ std::vector<std::string> playerLogs() {
     return logs;
 }
 
-
 void analyse(const std::string& path, Results& r) {
     std::string error;
     auto events = readOfflineLog(path, &error);
@@ -157,7 +156,8 @@ void analyse(const std::string& path, Results& r) {
                     if (!pending.kicked && pending.ball.vel.r() >= 1.0) {
                         // In units of the server's noise, ball_rand * speed per axis.
                         const double bound = wm.game().server_param.ball_rand *
-                                             pending.ball.vel.r() / wm.game().server_param.ball_decay;
+                                             pending.ball.vel.r() /
+                                             wm.game().server_param.ball_decay;
                         r.ball_free_rel.add(err / std::max(0.02, bound));
                     }
                 }

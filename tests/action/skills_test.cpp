@@ -274,7 +274,8 @@ TEST(ClearBall, StaysInPlayByOurTouchline) {
     s.self_pos = {-30.0, 31.0};
     s.body = 60.0;
     s.ball = {-29.6, 31.6};
-    for (const Vector2D& o : {Vector2D(-22.0, 30.0), Vector2D(-24.0, 24.0), Vector2D(-30.0, 22.0)}) {
+    for (const Vector2D& o :
+         {Vector2D(-22.0, 30.0), Vector2D(-24.0, 24.0), Vector2D(-30.0, 22.0)}) {
         s.opponents.push_back({o, {0.0, 0.0}, 180.0});
     }
     const auto p = ClearBall::plan(ActionContext(test::makeWorld(s)));

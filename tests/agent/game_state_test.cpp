@@ -59,7 +59,8 @@ TEST(GameState, ThePenaltyFieldSideIsRememberedFromTheReferee) {
                    std::nullopt);
     EXPECT_TRUE(isPenaltyShootoutMode(g.mode));
     EXPECT_FALSE(isPenaltyShootoutMode(PlayMode::PlayOn));
-    EXPECT_FALSE(isPenaltyShootoutMode(PlayMode::PenaltyKickLeft));  // a foul's kick, not the shoot-out
+    EXPECT_FALSE(
+        isPenaltyShootoutMode(PlayMode::PenaltyKickLeft));  // a foul's kick, not the shoot-out
     EXPECT_EQ(g.penalty_field_side, Side::Left);
 }
 

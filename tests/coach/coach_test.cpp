@@ -83,7 +83,7 @@ TEST(SampleCoach, TheMostTiredPlayerWhoSaidSoIsSubstitutedWithHisOwnType) {
     SubFixture f;
     feed(f.w, staminaSay(4500, 7, 0.20));
     feed(f.w, staminaSay(4501, 9, 0.05));
-    feed(f.w, staminaSay(4502, 4, 0.90));              // fresh: not a candidate
+    feed(f.w, staminaSay(4502, 4, 0.90));             // fresh: not a candidate
     feed(f.w, staminaSay(4502, 10, 0.01, "others"));  // not our team
     const auto sub = SampleCoach::chooseSubstitute(f.w, f.fresh, f.used, 4510);
     ASSERT_TRUE(sub);

@@ -1,8 +1,8 @@
+#include "team_options.h"
+
 #include <gtest/gtest.h>
 
 #include <boost/program_options.hpp>
-
-#include "team_options.h"
 
 namespace ss2d {
 namespace {

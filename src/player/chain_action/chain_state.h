@@ -3,7 +3,6 @@
 #include <array>
 #include <cmath>
 #include <optional>
-
 #include <string>
 #include <vector>
 
@@ -21,7 +20,7 @@ struct Player {
     Vector2D pos;
     const PlayerType* type = nullptr;
     bool goalie = false;
-    int pos_count = 0;  // staleness of the position, cycles
+    int pos_count = 0;           // staleness of the position, cycles
     std::optional<double> body;  // body direction (degrees), when recently seen
     Vector2D vel{0.0, 0.0};
 };
