@@ -10,6 +10,9 @@
 #                                      of play in each third, kicks, tackles, fouls, back
 #                                      passes, free-kick faults, drop balls per game
 #   scripts/match.sh snapshot RCG OUT.png CYCLE...   the field at those cycles, as a PNG
+#   scripts/match.sh calibrate RCG LOGDIR [--team NAME]
+#                                      how often the players' "whose ball" estimates came
+#                                      true, from their debug logs (--debug, world level)
 #
 # Each game runs a server in synch + auto mode and both teams, each process in its own
 # session; sides alternate (odd games: we are left). A game whose team does not connect

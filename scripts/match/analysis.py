@@ -7,6 +7,7 @@ Touches are read from the players' kick and tackle counters, so a kick the serve
 (ball out of reach) is not one; a catch is a touch by the goalie.
 """
 
+import bisect
 import itertools
 import math
 import os
@@ -18,6 +19,7 @@ from .logs import LogError, _open_text, find_logs
 
 PITCH_HALF_LENGTH = 52.5
 GOAL_HALF_WIDTH = 7.01
+THIRD_X = PITCH_HALF_LENGTH / 3.0  # the thirds of the pitch meet at +-THIRD_X
 
 _SHOW = re.compile(r"^\(show (\d+) ")
 _BALL = re.compile(r"\(\(b\) (\S+) (\S+) (\S+) (\S+)\)")
@@ -155,6 +157,54 @@ def possessions(game: Game, side: str,
             run = []
     if run:
         out.append(run)
+    return out
+
+
+# A player's debug log line with his intercept estimates (the world level, kWorld):
+# "CYCLE,SUB LEVEL M icpt self N mate U@K/pcP opp U@K/pcP ...", "-" for nobody.
+_ICPT = re.compile(r"^(\d+),0 \d+ M icpt self (\d+) mate (?:\d+@(\d+)\S*|-) "
+                   r"opp (?:\d+@(\d+)\S*|-)")
+NOBODY = 1000  # the estimate for nobody, as the player's intercept table gives it
+
+
+def read_judgments(path: str) -> List[Tuple[int, int, int]]:
+    """(cycle, our best, their best) intercept cycles from one player's debug log."""
+    out: List[Tuple[int, int, int]] = []
+    with _open_text(path) as f:
+        for line in f:
+            m = _ICPT.match(line)
+            if not m:
+                continue
+            own = int(m.group(2))
+            mate = int(m.group(3)) if m.group(3) else NOBODY
+            opp = int(m.group(4)) if m.group(4) else NOBODY
+            out.append((int(m.group(1)), min(own, mate), opp))
+    return out
+
+
+def calibration(game: Game, side: str, judgments: Sequence[Tuple[int, int, int]],
+                max_lead: int = 9) -> Dict[Tuple[str, int], List[int]]:
+    """How the players' "whose ball" estimates turned out. For each judgment in play_on with
+    the ball loose (nobody estimated at 0 cycles): the zone of the ball (own, mid, opp third
+    of `side`), their estimate minus ours (clamped to +-max_lead), and whether the next touch
+    was `side`'s. Returns {(zone, lead): [next touch ours, next touch theirs]}."""
+    frames = {f.cycle: f for f in game.frames}
+    order = _in_play_order(touches(game))
+    starts = [t.cycle for t in order]
+    sign = 1.0 if side == "l" else -1.0
+    out: Dict[Tuple[str, int], List[int]] = {}
+    for cycle, ours, theirs in judgments:
+        f = frames.get(cycle)
+        if f is None or f.mode != "play_on" or min(ours, theirs) == 0:
+            continue
+        i = bisect.bisect_right(starts, cycle)  # a touch shown at `cycle` came before
+        if i == len(order):
+            continue
+        x = sign * f.ball[0]
+        zone = "own" if x < -THIRD_X else "mid" if x < THIRD_X else "opp"
+        lead = max(-max_lead, min(max_lead, theirs - ours))
+        cell = out.setdefault((zone, lead), [0, 0])
+        cell[0 if order[i].side == side else 1] += 1
     return out
 
 

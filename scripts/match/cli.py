@@ -391,6 +391,38 @@ def cmd_analyze(argv: List[str]) -> int:
     return 0
 
 
+def cmd_calibrate(argv: List[str]) -> int:
+    """How often the players' "whose ball" estimate came true, by zone and lead."""
+    p = argparse.ArgumentParser(prog="match.sh calibrate")
+    p.add_argument("rcg", help="the game log (.rcg[.gz])")
+    p.add_argument("logdir", help="the players' debug logs of that game (TEAM-UNUM.log, "
+                                  "written with --debug and the world level, 4)")
+    p.add_argument("--team", default="ss2d", help="whose logs (default ss2d)")
+    a = p.parse_args(argv)
+    try:
+        game = analysis.read_game(a.rcg)
+        side = analysis.side_of_team(game, a.team)
+        judgments = []
+        for unum in range(1, 12):
+            path = os.path.join(a.logdir, "%s-%d.log" % (a.team, unum))
+            if os.path.isfile(path):
+                judgments += analysis.read_judgments(path)
+    except analysis.LogError as e:
+        _die(str(e))
+    if not judgments:
+        _die("no intercept estimates in %s (debug logs at the world level are needed)" % a.logdir)
+    table = analysis.calibration(game, side, judgments)
+    print("lead = their fastest player's cycles to the ball minus ours; share = how often "
+          "the next touch was ours")
+    for zone in ("own", "mid", "opp"):
+        leads = sorted(k[1] for k in table if k[0] == zone)
+        print("%s third:" % zone)
+        for lead in leads:
+            ours, theirs = table[(zone, lead)]
+            print("  lead %+3d  n %6d  ours %.2f" % (lead, ours + theirs, ours / (ours + theirs)))
+    return 0
+
+
 def cmd_snapshot(argv: List[str]) -> int:
     """The field at chosen cycles of a game log, as a PNG."""
     p = argparse.ArgumentParser(prog="match.sh snapshot")
@@ -412,6 +444,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         return cmd_analyze(argv[1:])
     if argv and argv[0] == "snapshot":
         return cmd_snapshot(argv[1:])
+    if argv and argv[0] == "calibrate":
+        return cmd_calibrate(argv[1:])
     if argv and argv[0] == "game":
         return cmd_game(argv[1:])
     if argv and argv[0] == "report":

@@ -182,6 +182,49 @@ class TouchesAndShots(unittest.TestCase):
                 analysis.side_of_team(g, "nobody")
 
 
+class Calibration(unittest.TestCase):
+    """The "whose ball" estimates of the players' debug logs against the next touch."""
+
+    LOG = ["6,0 4 M icpt self 7 mate 3@2/pc0 opp 11@4/pc3 bvel 0.0 0.0 bpc 0 bvc 0",
+           "6,0 8 M position -20.0 3.0 power 45.0",
+           "6,1 4 M icpt self 1 mate - opp 2@9/pc0 bvel 0 0 bpc 0 bvc 0",  # stopped time
+           "1,0 4 M icpt self 3 mate - opp 9@6/pc0 bvel 0 0 bpc 0 bvc 0",
+           "3,0 4 M icpt self 5 mate 2@9/pc1 opp - bvel 0 0 bpc 0 bvc 0",
+           "5,0 4 M icpt self 1 mate - opp 2@3/pc0 bvel 0 0 bpc 0 bvc 0",  # goal_l
+           "7,0 4 M icpt self 0 mate 3@4/pc0 opp 2@2/pc0 bvel 0 0 bpc 0 bvc 0",  # at the ball
+           "8,0 4 M icpt self 6 mate 3@2/pc0 opp 9@1/pc0 bvel 0 0 bpc 0 bvc 0",
+           "12,0 4 M icpt self 1 mate - opp - bvel 0 0 bpc 0 bvc 0"]  # no touch after it
+
+    def test_the_estimates_are_read_from_the_world_lines(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "ss2d-3.log")
+            with open(path, "w") as f:
+                f.write("\n".join(self.LOG) + "\n")
+            got = analysis.read_judgments(path)
+        self.assertEqual(got, [(6, 2, 4), (1, 3, 6), (3, 5, analysis.NOBODY), (5, 1, 3),
+                               (7, 0, 2), (8, 2, 1), (12, 1, analysis.NOBODY)])
+
+    def test_each_estimate_counts_for_the_side_of_the_next_touch(self):
+        judgments = [(6, 2, 4), (1, 3, 6), (3, 5, analysis.NOBODY), (5, 1, 3), (7, 0, 2),
+                     (8, 2, 1), (12, 1, analysis.NOBODY)]
+        with Log(scripted_game()) as g:
+            table = analysis.calibration(g, "l", judgments)
+        # Cycle 6, ball at x = -30: two cycles ahead, and r2 tackled at 7.
+        self.assertEqual(table[("own", 2)], [0, 1])
+        # Cycle 1 in their third: l9 kicked next.
+        self.assertEqual(table[("opp", 3)], [1, 0])
+        # Nobody of theirs in sight: the lead is clamped; r2 touched next all the same.
+        self.assertEqual(table[("opp", 9)], [0, 1])
+        # Cycle 8: r9 a cycle ahead, and he kicked at 9.
+        self.assertEqual(table[("own", -1)], [0, 1])
+        # Cycle 5 (goal_l), cycle 7 (ours at the ball) and cycle 12 (no touch after it) count
+        # for nothing.
+        self.assertEqual(sum(sum(v) for v in table.values()), 4)
+        # From r's side the same touches count the other way round.
+        with Log(scripted_game()) as g:
+            self.assertEqual(analysis.calibration(g, "r", [(6, 4, 2)])[("opp", -2)], [1, 0])
+
+
 class BadInput(unittest.TestCase):
     def test_a_log_without_frames_is_an_error(self):
         with self.assertRaises(LogError):
