@@ -48,7 +48,17 @@ struct Report {
     std::map<int, Stat> ball_by_age, players_by_age;
     long identified = 0, identity_total = 0;
     long cycles = 0;
+    // Opponents on the ball (within kOnBall of it, the truth) by how far we are from the
+    // ball (kBands), and how many of them the model had nowhere near (within 2 m, seen in the
+    // last 3 cycles): what a player needs for "whose ball" and cannot see from afar.
+    static constexpr double kOnBall = 2.0;
+    static constexpr double kBands[3] = {10.0, 25.0, 1e9};
+    long on_ball[3] = {0, 0, 0}, on_ball_missed[3] = {0, 0, 0};
     void merge(const Report& o) {
+        for (int i = 0; i < 3; ++i) {
+            on_ball[i] += o.on_ball[i];
+            on_ball_missed[i] += o.on_ball_missed[i];
+        }
         self_pos.merge(o.self_pos);
         body_dir.merge(o.body_dir);
         self_vel.merge(o.self_vel);
@@ -154,6 +164,20 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
             r.ball_by_age[ageBucket(b.seen_count)].add(err);
         }
 
+        const double from_ball = true_self.dist(true_ball);
+        const int band = from_ball < Report::kBands[0] ? 0 : from_ball < Report::kBands[1] ? 1 : 2;
+        for (const auto& tp : truth->players) {
+            if (tp.side == self.side) continue;
+            const Vector2D at = wm.toTeamFrame({tp.x, tp.y});
+            if (at.dist(true_ball) > Report::kOnBall) continue;
+            ++r.on_ball[band];
+            bool known = false;
+            for (const PlayerObject* o : wm.opponents()) {
+                known = known || (o->pos_count <= 3 && o->pos.dist(at) < 2.0);
+            }
+            if (!known) ++r.on_ball_missed[band];
+        }
+
         for (const PlayerObject& p : wm.players()) {
             // The true player nearest to the model's: did we name it right?
             const FullStatePlayer* nearest = nullptr;
@@ -254,6 +278,16 @@ int main(int argc, char** argv) {
         std::printf(" %s:%.3f(n=%zu)", bucketName(k).c_str(), s.mean(), s.v.size());
     std::printf("\n");
     print("total", total);
+    std::printf("opponents on the ball (within %.0f m) the model missed, by our distance from it:",
+                Report::kOnBall);
+    const char* band_names[3] = {"<10m", "10-25m", ">25m"};
+    for (int i = 0; i < 3; ++i) {
+        std::printf(
+            " %s:%.3f(n=%ld)", band_names[i],
+            total.on_ball[i] ? double(total.on_ball_missed[i]) / double(total.on_ball[i]) : 0.0,
+            total.on_ball[i]);
+    }
+    std::printf("\n");
     std::printf(
         "self_pos_mean=%.4f self_pos_p95=%.4f body_dir_mean=%.3f self_vel_mean=%.4f "
         "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f identified=%.3f "
