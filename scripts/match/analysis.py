@@ -314,9 +314,8 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     sign = 1.0 if side == "l" else -1.0  # x toward the opponent goal
     play = [f for f in game.frames if f.mode == "play_on"]
     n = max(1, len(play))
-    third = PITCH_HALF_LENGTH / 3.0
-    own = sum(1 for f in play if sign * f.ball[0] < -third)
-    theirs = sum(1 for f in play if sign * f.ball[0] > third)
+    own = sum(1 for f in play if sign * f.ball[0] < -THIRD_X)
+    theirs = sum(1 for f in play if sign * f.ball[0] > THIRD_X)
     goals = {s: sum(1 for _, m in game.modes if m == "goal_" + s) for s in "lr"}
     lost = turnovers(game, side, ts)
     spells = possessions(game, side, ts)
@@ -338,14 +337,14 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         # Where the ball was lost, and where they got it: a ball lost in our third is a
         # chance against us; the ball is often lost in midfield and won by them deeper.
         "losses": len(lost),
-        "losses_own_third": sum(1 for a, _, _ in lost if sign * a.x < -third),
-        "opp_wins_own_third": sum(1 for _, b, _ in lost if sign * b.x < -third),
+        "losses_own_third": sum(1 for a, _, _ in lost if sign * a.x < -THIRD_X),
+        "opp_wins_own_third": sum(1 for _, b, _ in lost if sign * b.x < -THIRD_X),
         "contested_losses": sum(1 for _, _, c in lost if c),
         # Spells of possession, and the share of them that got the ball into their third;
         # where the team stands with the ball and without it (against helios-base our side
         # stood 11 m deeper with the ball in midfield than theirs did).
         "possessions": len(spells),
-        "poss_to_their_third": (sum(1 for r in spells if any(sign * t.x > third for t in r))
+        "poss_to_their_third": (sum(1 for r in spells if any(sign * t.x > THIRD_X for t in r))
                                 / max(1, len(spells))),
         "depth_with_ball": depth_with,
         "depth_without_ball": depth_without,
