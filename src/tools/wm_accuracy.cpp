@@ -49,10 +49,10 @@ struct Report {
     long identified = 0, identity_total = 0;
     long cycles = 0;
     // Opponents on the ball (within kOnBall of it, the truth) by how far we are from the
-    // ball (kBands), and how many of them the model had nowhere near (within 2 m, seen in the
-    // last 3 cycles): what a player needs for "whose ball" and cannot see from afar.
-    static constexpr double kOnBall = 2.0;
-    static constexpr double kBands[3] = {10.0, 25.0, 1e9};
+    // ball (nearer than kNear, than kMid, or further), and how many of them the model had
+    // nowhere near (within kMatch, seen in the last 3 cycles): what a player needs for
+    // "whose ball" and cannot see from afar.
+    static constexpr double kOnBall = 2.0, kMatch = 2.0, kNear = 10.0, kMid = 25.0;
     long on_ball[3] = {0, 0, 0}, on_ball_missed[3] = {0, 0, 0};
     void merge(const Report& o) {
         for (int i = 0; i < 3; ++i) {
@@ -165,16 +165,16 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
         }
 
         const double from_ball = true_self.dist(true_ball);
-        const int band = from_ball < Report::kBands[0] ? 0 : from_ball < Report::kBands[1] ? 1 : 2;
+        const int band = from_ball < Report::kNear ? 0 : from_ball < Report::kMid ? 1 : 2;
         for (const auto& tp : truth->players) {
             if (tp.side == self.side) continue;
             const Vector2D at = wm.toTeamFrame({tp.x, tp.y});
             if (at.dist(true_ball) > Report::kOnBall) continue;
             ++r.on_ball[band];
-            bool known = false;
-            for (const PlayerObject* o : wm.opponents()) {
-                known = known || (o->pos_count <= 3 && o->pos.dist(at) < 2.0);
-            }
+            const auto opps = wm.opponents();
+            const bool known = std::any_of(opps.begin(), opps.end(), [&](const PlayerObject* o) {
+                return o->pos_count <= 3 && o->pos.dist(at) < Report::kMatch;
+            });
             if (!known) ++r.on_ball_missed[band];
         }
 
