@@ -250,6 +250,33 @@ def turnovers(game: Game, side: str,
     return out
 
 
+LOSS_KINDS = ("contested", "tackled", "long", "dribble", "pass")
+
+
+def loss_kind(game: Game, lost: Tuple[Touch, Touch, bool],
+              by_cycle: Optional[Dict[int, Frame]] = None) -> Optional[str]:
+    """How a ball was lost in open play (None across a restart): contested (turnovers()),
+    tackled off us, or from our kick by its ball speed and how far it went before their touch:
+    long (at least 2.2 m/cycle and 15 m: a clear or a long ball), dribble (under 1.2 m/cycle
+    and 8 m: kept close, taken off the player), else pass (a kick they cut out)."""
+    a, b, contested = lost
+    if any(a.cycle < c <= b.cycle and m != "play_on" for c, m in game.modes):
+        return None
+    if contested:
+        return "contested"
+    if b.kind == "tackle":
+        return "tackled"
+    by_cycle = by_cycle if by_cycle is not None else {f.cycle: f for f in game.frames}
+    f = by_cycle.get(a.cycle)
+    speed = math.hypot(f.ball[2], f.ball[3]) if f else 0.0
+    travel = math.hypot(b.x - a.x, b.y - a.y)
+    if speed >= 2.2 and travel >= 15.0:
+        return "long"
+    if speed < 1.2 and travel < 8.0:
+        return "dribble"
+    return "pass"
+
+
 def _goal_x(shooter_side: str) -> float:
     """The x of the goal the side attacks (left attacks +x)."""
     return PITCH_HALF_LENGTH if shooter_side == "l" else -PITCH_HALF_LENGTH
@@ -321,6 +348,9 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     spells = possessions(game, side, ts)
     depth_with, depth_without = team_depth(game, side, ts)
 
+    by_cycle = {f.cycle: f for f in game.frames}
+    kinds = [loss_kind(game, t, by_cycle) for t in lost]
+
     def called(*names):  # play modes named after the side that infringed
         return sum(1 for _, m in game.modes if m in {n + "_" + side for n in names})
 
@@ -340,6 +370,12 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         "losses_own_third": sum(1 for a, _, _ in lost if sign * a.x < -THIRD_X),
         "opp_wins_own_third": sum(1 for _, b, _ in lost if sign * b.x < -THIRD_X),
         "contested_losses": sum(1 for _, _, c in lost if c),
+        # How the open-play losses came (loss_kind()): against helios-base most were passes
+        # cut out and clears that landed with them; with exact players, far fewer of both.
+        "losses_tackled": kinds.count("tackled"),
+        "losses_long": kinds.count("long"),
+        "losses_dribble": kinds.count("dribble"),
+        "losses_pass": kinds.count("pass"),
         # Spells of possession, and the share of them that got the ball into their third;
         # where the team stands with the ball and without it (against helios-base our side
         # stood 11 m deeper with the ball in midfield than theirs did).

@@ -129,6 +129,45 @@ class TouchesAndShots(unittest.TestCase):
         self.assertEqual((right["losses"], right["losses_own_third"],
                           right["opp_wins_own_third"], right["contested_losses"]), (2, 0, 0, 1))
 
+    def test_how_each_ball_was_lost(self):
+        with Log(scripted_game()) as g:
+            left = analysis.turnovers(g, "l")
+            right = analysis.turnovers(g, "r")
+            # l9's shot at 2 and r2's touch at 7 have the goal and a kick-off between: no kind.
+            # l3's kick at 8 (1 m/cycle) went 9.5 m to r9: too far for a dribble, a pass.
+            self.assertEqual([analysis.loss_kind(g, t) for t in left], [None, "pass"])
+            # r2's tackle is l3's at once; r9's shot (2.6 m/cycle) is caught 5.6 m on.
+            self.assertEqual([analysis.loss_kind(g, t) for t in right], ["contested", "pass"])
+            row = analysis.summary(g, "l")
+        self.assertEqual((row["losses_tackled"], row["losses_long"], row["losses_dribble"],
+                          row["losses_pass"]), (0, 0, 0, 1))
+
+    def test_a_clear_and_a_dribble_lost(self):
+        # l4 clears at 2 (2.6 m/cycle), r7 gets it 30 m on at 14; l4 then takes the ball
+        # back, pushes it at 16 (0.9 m/cycle) and r7 takes it 3 cycles later, 2.4 m on.
+        lines = ["(playmode 1 play_on)",
+                 show(1, (-30, 0, 0, 0), [player("l", 4, -30.5, 0), player("r", 7, 0, 0)]),
+                 show(2, (-27.4, 0, 2.6, 0), [player("l", 4, -30.5, 0, kick=1),
+                                              player("r", 7, 0, 0)]),
+                 show(13, (0, 0, 0.5, 0), [player("l", 4, -10, 0, kick=1),
+                                           player("r", 7, 0.5, 0)]),
+                 show(14, (-1, 0, -1, 0), [player("l", 4, -10, 0, kick=1),
+                                           player("r", 7, 0.5, 0, kick=1)]),
+                 show(15, (-5, 0, 0, 0), [player("l", 4, -5.5, 0, kick=1),
+                                          player("r", 7, -1, 0, kick=1)]),
+                 show(16, (-4.1, 0, 0.9, 0), [player("l", 4, -5.5, 0, kick=2),
+                                              player("r", 7, -1, 0, kick=1)]),
+                 show(17, (-3.25, 0, 0.85, 0), [player("l", 4, -4.8, 0, kick=2),
+                                                player("r", 7, -1.5, 0, kick=1)]),
+                 show(18, (-2.6, 0, 0.8, 0), [player("l", 4, -4.0, 0, kick=2),
+                                              player("r", 7, -2.0, 0, kick=1)]),
+                 show(19, (-3.5, 0, -0.9, 0), [player("l", 4, -3.4, 0, kick=2),
+                                               player("r", 7, -2.2, 0, kick=2)])]
+        with Log(lines) as g:
+            row = analysis.summary(g, "l")
+        self.assertEqual((row["losses"], row["losses_long"], row["losses_dribble"],
+                          row["losses_pass"], row["contested_losses"]), (2, 1, 1, 0, 0))
+
     def test_possessions_and_depth(self):
         with Log(scripted_game()) as g:
             left = analysis.summary(g, "l")
