@@ -51,6 +51,7 @@ std::optional<FullstateUse> parseFullstateUse(std::string_view name) {
     if (name == "players") return FullstateUse::Players;
     if (name == "seen") return FullstateUse::Seen;
     if (name == "shared") return FullstateUse::Shared;
+    if (name == "shared-ball") return FullstateUse::SharedAtBall;
     return std::nullopt;
 }
 
@@ -761,6 +762,11 @@ void WorldModel::onFullState(const FullStateMessage& m) {
     }
     players_.clear();
     const double decay = selfType().player_decay;
+    // SharedAtBall: the ball (from our own senses) near enough to be ours to play.
+    const bool team_sight =
+        fullstate_use_ == FullstateUse::Shared ||
+        (fullstate_use_ == FullstateUse::SharedAtBall && ball_.known() &&
+         ball_.pos.dist(self_.pos) < kAtBallDist);
     for (const FullStatePlayer& fp : m.players) {
         const Vector2D pos = toTeamFrame({fp.x, fp.y});
         const Vector2D vel = toTeamFrame({fp.vx, fp.vy});
@@ -787,13 +793,14 @@ void WorldModel::onFullState(const FullStateMessage& m) {
         p.neck = fp.neck;
         p.pos_count = p.vel_count = p.body_count = p.unum_count = 0;
         p.pos_var = 0.0;
-        if (fullstate_use_ == FullstateUse::Seen || fullstate_use_ == FullstateUse::Shared) {
+        if (fullstate_use_ == FullstateUse::Seen || fullstate_use_ == FullstateUse::Shared ||
+            fullstate_use_ == FullstateUse::SharedAtBall) {
             // Perfect sight with the coverage we (or the team) have: the truth as of the last
             // cycle he was in view, carried on as an unseen player is.
             if (fp.unum < 1 || fp.unum > 11 || fp.side == Side::Neutral) continue;
             auto& memory =
                 fullstate_memory_[fp.side == Side::Left ? 0 : 1][static_cast<std::size_t>(fp.unum)];
-            if (inSightOfTeam(m, fp, fullstate_use_ == FullstateUse::Shared)) {
+            if (inSightOfTeam(m, fp, team_sight)) {
                 memory = p;
             } else if (memory) {
                 stepUnseen(*memory, decay);

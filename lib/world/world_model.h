@@ -92,8 +92,10 @@ struct HeardPass {
 //            with our own coverage
 //   Shared   as Seen, but also when any teammate had them in view (his true head, a normal
 //            view width assumed): perfect sight shared by the whole team without delay
-// The last three measure what a better picture of the players would be worth.
-enum class FullstateUse { None, All, Players, Seen, Shared };
+//   SharedAtBall  as Shared while we are within kAtBallDist of the ball (at it, or about to
+//            be), else as Seen: the team's sight for the player who decides with the ball
+// The last four measure what a better picture of the players would be worth.
+enum class FullstateUse { None, All, Players, Seen, Shared, SharedAtBall };
 std::optional<FullstateUse> parseFullstateUse(std::string_view name);
 
 // The player's picture of the game, built from the server's sensor messages and from the
@@ -111,6 +113,8 @@ class WorldModel {
     // `trust_fullstate` takes fullstate messages as the truth when the server sends them.
     void configure(const std::string& team_name, bool goalie, bool trust_fullstate);
     void setFullstateUse(FullstateUse use) { fullstate_use_ = use; }
+    // FullstateUse::SharedAtBall: the ball within this distance of self.
+    static constexpr double kAtBallDist = 3.0;
     // Who we are, once the server told us.
     void setSelf(Side side, int unum, bool goalie);
 

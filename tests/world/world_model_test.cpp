@@ -128,5 +128,27 @@ TEST(WorldModel, FullstateSeenKeepsPlayersAsOfTheirLastCycleInView) {
     EXPECT_DOUBLE_EQ(s.opponents()[0]->pos.y, 5.0);
 }
 
+TEST(WorldModel, FullstateUseNames) {
+    EXPECT_EQ(parseFullstateUse("shared"), FullstateUse::Shared);
+    EXPECT_EQ(parseFullstateUse("shared-ball"), FullstateUse::SharedAtBall);
+    EXPECT_EQ(parseFullstateUse("seen"), FullstateUse::Seen);
+    EXPECT_FALSE(parseFullstateUse("shared_ball"));
+}
+
+TEST(WorldModel, FullstateSharedAtBallSharesOnlyNearTheBall) {
+    // The teammate faces the opponent behind us (as above); we see the ball 10 m away: too
+    // far to be ours to play, so only our own sight counts.
+    WorldModel w;
+    startWithFullstate(w, FullstateUse::SharedAtBall);
+    feed(w, "(see 1 ((b) 10 0))");
+    feed(w, fullstate(1, {-20.0, 5.0}, {0.0, 20.0}, -90.0));
+    EXPECT_TRUE(w.opponents().empty());
+    // At the ball: the team's sight.
+    feed(w, "(see 1 ((b) 1.5 0))");
+    feed(w, fullstate(1, {-20.0, 5.0}, {0.0, 20.0}, -90.0));
+    ASSERT_EQ(w.opponents().size(), 1u);
+    EXPECT_DOUBLE_EQ(w.opponents()[0]->pos.x, -20.0);
+}
+
 }  // namespace
 }  // namespace ss2d
