@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "action/action_context.h"
 #include "action/action_effector.h"
 #include "protocol/command.h"
 
@@ -140,6 +141,11 @@ ViewWidth chooseViewWidth(const WorldModel& world) {
     }
     const int mine = world.selfInterceptCycle();
     const InterceptResult* opp = world.fastestOpponent();
+    // At the ball with time to spare, the decision is the pass and it needs the whole picture
+    // (with the team's sight at that moment helios-base scored 3.75 a game, not 5.5): the
+    // wide cone every third cycle, the ball felt at the feet meanwhile.
+    const bool at_ball = dist < selfPlayerType(world).kickableArea(world.game().server_param);
+    if (at_ball && (!opp || opp->cycle >= kCalmAtBallCycles)) return ViewWidth::Wide;
     const bool contested = mine <= 3 || (opp && opp->cycle <= 3 && dist < 25.0);
     if (dist < 15.0 || contested) return ViewWidth::Narrow;
     if (dist < 40.0) return ViewWidth::Normal;

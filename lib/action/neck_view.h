@@ -53,7 +53,9 @@ struct NeckBallAndPlayers {
 };
 
 // View width for the play: narrow when the ball is close or about to be fought for (a see
-// every cycle with synch see), normal at mid range, wide when the ball is far or lost.
+// every cycle with synch see), normal at mid range, wide when the ball is far or lost; wide
+// too at the ball while their fastest is kCalmAtBallCycles or more away.
+inline constexpr int kCalmAtBallCycles = 4;
 ViewWidth chooseViewWidth(const WorldModel& world);
 
 // Sends change_view when the chosen width differs from the current one.

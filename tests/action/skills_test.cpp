@@ -443,6 +443,19 @@ TEST(View, NarrowNearTheBallWideWhenLost) {
     EXPECT_EQ(chooseViewWidth(test::makeWorld(s)), ViewWidth::Wide);
 }
 
+TEST(View, WideAtTheBallWithTimeNarrowWhenPressed) {
+    Scene s;
+    s.ball = {0.5, 0.0};  // at our feet
+    s.opponents.push_back({{15.0, 0.0}, {0.0, 0.0}, 0.0});
+    WorldModel w = test::makeWorld(s);
+    ASSERT_GE(w.fastestOpponent()->cycle, kCalmAtBallCycles);
+    EXPECT_EQ(chooseViewWidth(w), ViewWidth::Wide);
+    s.opponents[0].pos = {2.0, 0.0};
+    w = test::makeWorld(s);
+    ASSERT_LT(w.fastestOpponent()->cycle, kCalmAtBallCycles);
+    EXPECT_EQ(chooseViewWidth(w), ViewWidth::Narrow);
+}
+
 TEST(Goalie, CoverPointLeavesNoShotOutOfReach) {
     const ServerParam sp;
     const GoalieMove::Reach r = GoalieMove::Reach::of(sp, PlayerType::makeDefault(sp));

@@ -28,6 +28,7 @@ struct Scene {
     Vector2D ball_vel;
     std::vector<ScenePlayer> opponents;
     std::vector<ScenePlayer> teammates;
+    std::vector<ScenePlayer> unknown;  // team and number unknown (Side::Neutral)
     PlayMode mode = PlayMode::PlayOn;
     double stamina = 8000.0;
     int time = 10;
@@ -87,6 +88,14 @@ inline WorldModel makeWorld(const Scene& s) {
         p.vx = o.vel.x;
         p.vy = o.vel.y;
         p.body = o.body;
+        fs.players.push_back(p);
+    }
+    for (const ScenePlayer& o : s.unknown) {
+        FullStatePlayer p;
+        p.side = Side::Neutral;
+        p.unum = 0;
+        p.x = o.pos.x;
+        p.y = o.pos.y;
         fs.players.push_back(p);
     }
     wm.onFullState(fs);

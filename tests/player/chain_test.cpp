@@ -6,6 +6,9 @@
 #include "chain_action/chain_search.h"
 #include "chain_action/field_evaluator.h"
 #include "chain_action/generators.h"
+#include "chain_action/state_builder.h"
+
+#include "../action/test_world.h"
 
 namespace ss2d::chain {
 namespace {
@@ -273,6 +276,24 @@ TEST(Generators, TheRegistryBuildsByNameAndNamesTheUnknownOne) {
     EXPECT_FALSE(makeGenerators({"pass", "lob"}, &unknown));
     EXPECT_EQ(unknown, "lob");
     EXPECT_EQ(defaultGenerators().size(), generatorNames().size());
+}
+
+TEST(RootState, APlayerOfUnknownTeamNearTheBallIsPlannedAgainst) {
+    // Self at the ball; a player felt 1 m behind (no team, no number), another 30 m off.
+    test::Scene sc;
+    sc.self_pos = {0.0, 0.0};
+    sc.ball = {0.5, 0.0};
+    sc.unknown.push_back({{-1.0, 0.0}, {}, 0.0});
+    sc.unknown.push_back({{30.0, 0.0}, {}, 0.0});
+    const WorldModel wm = test::makeWorld(sc);
+    EXPECT_TRUE(wm.opponents().empty()) << "neither is known to be theirs";
+    const State s = rootState(wm);
+    ASSERT_EQ(s.theirs.size(), 1u);
+    EXPECT_DOUBLE_EQ(s.theirs[0].pos.x, -1.0);
+    EXPECT_EQ(s.theirs[0].unum, 0);
+    ASSERT_NE(s.theirs[0].type, nullptr);
+    EXPECT_TRUE(oneKickPressed(wm)) << "1.5 m from the ball: one kick only";
+    EXPECT_TRUE(s.one_kick);
 }
 
 }  // namespace

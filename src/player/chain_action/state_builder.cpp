@@ -8,6 +8,10 @@ bool oneKickPressed(const WorldModel& wm) {
     for (const PlayerObject* p : wm.opponents()) {
         if (p->pos_count <= 3 && p->dist_from_ball < kOneKickPressDist) return true;
     }
+    for (const PlayerObject& p : wm.players()) {
+        if (p.side == Side::Neutral && p.pos_count <= 1 && p.dist_from_ball < kOneKickPressDist)
+            return true;
+    }
     return false;
 }
 
@@ -52,6 +56,13 @@ State rootState(const WorldModel& wm, int max_pos_count) {
         if (p->pos_count > max_pos_count) continue;
         s.theirs.push_back(
             {p->unum, p->pos, opponentType(p->type), p->goalie, p->pos_count, std::nullopt, {}});
+    }
+    for (const PlayerObject& p : wm.players()) {
+        if (p.side != Side::Neutral || p.pos_count > kUnknownMaxCount ||
+            p.dist_from_ball > kUnknownNearBall) {
+            continue;
+        }
+        s.theirs.push_back({0, p.pos, quick, false, p.pos_count, std::nullopt, {}});
     }
     return s;
 }
