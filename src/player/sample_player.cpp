@@ -751,7 +751,8 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
         return n;
     };
     const bool look_back = kick_off && game().time.cycle - mode_since_ < 40 && matesSeen() < 3;
-    if (look_back || (!kick_off && game().time.cycle - mode_since_ < 15)) {
+    const int wait = goalie_restart ? kGoalieRestartWait : kRestartWait;
+    if (look_back || (!kick_off && game().time.cycle - mode_since_ < wait)) {
         // Give the others time to take their places; face the opponent goal meanwhile. At
         // the kick-off everyone of ours is behind: face them, or nobody is there to pass to
         // and the ball goes forward to them.

@@ -116,6 +116,10 @@ class SamplePlayer final : public PlayerAgent {
     bool last_touch_ours_ = false;
     void trackLastTouch();
     static constexpr int kSetPlayHandOver = 40;  // see takeSetPlay()
+    // Cycles a restart waits for the others to take their places; the goalie's (goal kick,
+    // free kick after a catch) longer, as his teammates run 20-30 m upfield to theirs.
+    static constexpr int kRestartWait = 15;
+    static constexpr int kGoalieRestartWait = 40;
     // Behind this x the ball is passed or cleared, never dribbled (see playTheBall()).
     static constexpr double kDefensiveZoneX = -30.0;
     std::optional<Vector2D> last_unmark_;

@@ -79,6 +79,13 @@ std::string Strategy::situationName(const WorldModel& wm) const {
                     m == PlayMode::FoulChargeLeft || m == PlayMode::FoulChargeRight ||
                     m == PlayMode::FoulPushLeft || m == PlayMode::FoulPushRight;
                 const bool ours_kick = offender_named ? !ours : ours;
+                // Our free kick in our penalty area is the goalie's, after a catch (the
+                // server's catch mode lasts a cycle): the spread of the goalie-catch
+                // formation gives him someone to find, not a pressed defender at the area.
+                if (ours_kick && !offender_named && wm.ball().known() &&
+                    ServerParam::inOurPenaltyArea(wm.ball().pos.x, wm.ball().pos.y)) {
+                    return fs::kGoalieCatchOur;
+                }
                 return ours_kick ? fs::kFreeKickOur : fs::kFreeKickOpp;
             }
     }

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../action/test_world.h"
+
 namespace ss2d {
 namespace {
 
@@ -27,6 +29,20 @@ TEST(CompactDefence, TheBackFiveAndABallInTheirHalfAreLeftToTheFormation) {
     }
     EXPECT_EQ(Strategy::compactDefence("CF", {20.0, 0.0}, {0.0, 0.0}), Vector2D(20.0, 0.0));
     EXPECT_EQ(Strategy::compactDefence("CF", {20.0, 0.0}, {5.0, 0.0}), Vector2D(20.0, 0.0));
+}
+
+TEST(Situation, OurFreeKickInOurAreaTakesTheGoalieCatchFormation) {
+    const Strategy strategy;
+    test::Scene s;
+    s.mode = PlayMode::FreeKickLeft;  // ours: we are left
+    s.self_pos = {-40.0, 0.0};
+    s.ball = {-47.0, 3.0};
+    EXPECT_EQ(strategy.situationName(test::makeWorld(s)), formation_situation::kGoalieCatchOur);
+    s.ball = {-20.0, 3.0};
+    EXPECT_EQ(strategy.situationName(test::makeWorld(s)), formation_situation::kFreeKickOur);
+    s.mode = PlayMode::FreeKickRight;
+    s.ball = {-47.0, 3.0};
+    EXPECT_EQ(strategy.situationName(test::makeWorld(s)), formation_situation::kFreeKickOpp);
 }
 
 }  // namespace
