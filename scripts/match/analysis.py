@@ -244,10 +244,14 @@ def turnovers(game: Game, side: str,
     for a, b in zip(ordered, ordered[1:]):
         if a.side != side or b.side == side:
             continue
-        restart = any(a.cycle < c <= b.cycle and m != "play_on" for c, m in game.modes)
         near = math.hypot(b.x - a.x, b.y - a.y) < 2.0
-        out.append((a, b, not restart and b.cycle - a.cycle <= 2 and near))
+        out.append((a, b, not _restart_between(game, a, b) and b.cycle - a.cycle <= 2 and near))
     return out
+
+
+def _restart_between(game: Game, a: Touch, b: Touch) -> bool:
+    """Whether play stopped after touch `a` and up to touch `b`."""
+    return any(a.cycle < c <= b.cycle and m != "play_on" for c, m in game.modes)
 
 
 LOSS_KINDS = ("contested", "tackled", "long", "dribble", "pass")
@@ -260,7 +264,7 @@ def loss_kind(game: Game, lost: Tuple[Touch, Touch, bool],
     long (at least 2.2 m/cycle and 15 m: a clear or a long ball), dribble (under 1.2 m/cycle
     and 8 m: kept close, taken off the player), else pass (a kick they cut out)."""
     a, b, contested = lost
-    if any(a.cycle < c <= b.cycle and m != "play_on" for c, m in game.modes):
+    if _restart_between(game, a, b):
         return None
     if contested:
         return "contested"
