@@ -77,7 +77,11 @@ class Shape:
 
 OFFENSE = Shape(line_k=0.6, line_c=-6.0, line_gap=3.0, line_lo=-44.0, line_hi=22.0,
                 depth=36.0, width=1.0, shift=0.4, attacking=True)
-DEFENSE = Shape(line_k=0.55, line_c=-12.0, line_gap=5.0, line_lo=-47.0, line_hi=0.0,
+# Defending, the back line stays well behind the ball (16 m at the centre spot, 8 m at least):
+# their through balls behind it were their best chances. Against helios-base (stop 13) 7.33
+# goals a game over 30 games beside 8.0 over 30 for c -12 / gap 5, in three paired runs, each
+# lower; c -20 / gap 10 gave 6.9 over 10. A narrower, shorter block was worse (9.4 over 5).
+DEFENSE = Shape(line_k=0.55, line_c=-16.0, line_gap=8.0, line_lo=-47.0, line_hi=0.0,
                 depth=26.0, width=0.75, shift=0.55, attacking=False, guard=True)
 
 
@@ -262,9 +266,11 @@ FREEKICK_OUR = OFFENSE
 # An indirect free kick cannot score directly: the block stands 3 m higher for the pass.
 INDIRECT_OUR = replace(OFFENSE, line_c=OFFENSE.line_c + 3.0)
 # Wider than open play: ten players around a 10 m circle need the room.
-SETPLAY_DEF = replace(DEFENSE, shift=0.6, width=0.9, behind_ball=CLEAR_DISTANCE + 0.5,
-                      guard=False)
-INDIRECT_DEF = replace(SETPLAY_DEF, line_c=DEFENSE.line_c + 2.0)
+# (The set-play line is the one open play had before it went deeper: the clear circle keeps
+# their players off our back anyway.)
+SETPLAY_DEF = replace(DEFENSE, line_c=-12.0, line_gap=5.0, shift=0.6, width=0.9,
+                      behind_ball=CLEAR_DISTANCE + 0.5, guard=False)
+INDIRECT_DEF = replace(SETPLAY_DEF, line_c=SETPLAY_DEF.line_c + 2.0)
 
 
 def kickin_our(ball):

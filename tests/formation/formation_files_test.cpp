@@ -240,6 +240,23 @@ TEST(FormationFiles, DefendersBetweenBallAndGoalAndCompact) {
     }
 }
 
+TEST(FormationFiles, DefendingTheBackLineStaysWellBehindTheBall) {
+    // Their through balls behind a line close to the ball were their best chances: the centre
+    // backs stand at least 8 m goal-side of it (rules.py, gap 8), and 16 m at the centre spot.
+    const auto& f = get(formation_situation::kNormalDefense);
+    for (const Vector2D& b : ballGrid()) {
+        if (b.x < -30.0 || b.x > 30.0) continue;  // nearer our goal the guard rule holds
+        const auto pos = f.positions(b);
+        for (int u = 1; u <= kFormationPlayers; ++u) {
+            if (f.role(u) != "CB") continue;
+            EXPECT_LT(pos[u - 1].x, b.x - 7.0) << "centre back " << u << " at ball " << b;
+            if (std::fabs(b.x) < 1.0) {
+                EXPECT_LT(pos[u - 1].x, -14.5) << "centre back " << u << " at ball " << b;
+            }
+        }
+    }
+}
+
 TEST(FormationFiles, OffenseOnsideIshAndCompact) {
     const auto& f = get(formation_situation::kNormalOffense);
     for (const Vector2D& b : ballGrid()) {
