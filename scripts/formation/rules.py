@@ -78,9 +78,10 @@ class Shape:
 OFFENSE = Shape(line_k=0.6, line_c=-6.0, line_gap=3.0, line_lo=-44.0, line_hi=22.0,
                 depth=36.0, width=1.0, shift=0.4, attacking=True)
 # Defending, the back line stays well behind the ball (16 m at the centre spot, 8 m at least):
-# their through balls behind it were their best chances. Against helios-base (stop 13) 7.33
-# goals a game over 30 games beside 8.0 over 30 for c -12 / gap 5, in three paired runs, each
-# lower; c -20 / gap 10 gave 6.9 over 10. A narrower, shorter block was worse (9.4 over 5).
+# their through balls behind it were their best chances. Against helios-base (stop 13) 7.53
+# goals a game over 40 games beside 8.05 over 40 for c -12 / gap 5, in four paired runs of 10
+# (6.4/7.5, 7.8/8.1, 7.8/8.4, 8.1/8.2); c -20 / gap 10 gave 6.9 over 10. A narrower, shorter
+# block was worse (9.4 over 5).
 DEFENSE = Shape(line_k=0.55, line_c=-16.0, line_gap=8.0, line_lo=-47.0, line_hi=0.0,
                 depth=26.0, width=0.75, shift=0.55, attacking=False, guard=True)
 
