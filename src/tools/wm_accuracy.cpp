@@ -10,6 +10,7 @@
 //
 // The last line is a summary of key=value pairs.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -67,6 +68,11 @@ struct Report {
     static constexpr double kNearby = 5.0;
     long kicks_kept = 0, kicks_lost = 0;
     long lost_known[3] = {0, 0, 0}, lost_stale[3] = {0, 0, 0}, lost_missing[3] = {0, 0, 0};
+    // The same kicks by where they went: toward a direction (from the kicker to the player
+    // who got the ball) in his view within the last kLookedCycles, or not looked at for longer
+    // (against helios-base, one game: 15% of the first lost, 54% of the second).
+    static constexpr int kLookedCycles = 5;
+    long looked_kept = 0, looked_lost = 0, blind_kept = 0, blind_lost = 0;
     // Opponents on the ball (within kOnBall of it, the truth) by how far we are from the
     // ball (nearer than kNear, than kMid, or further), and how many of them the model had
     // nowhere near (within kMatch, seen in the last 3 cycles): what a player needs for
@@ -107,6 +113,10 @@ struct Report {
             lost_missing[i] += o.lost_missing[i];
         }
         kicks_kept += o.kicks_kept;
+        looked_kept += o.looked_kept;
+        looked_lost += o.looked_lost;
+        blind_kept += o.blind_kept;
+        blind_lost += o.blind_lost;
         kicks_lost += o.kicks_lost;
         self_pos.merge(o.self_pos);
         body_dir.merge(o.body_dir);
@@ -218,6 +228,16 @@ struct PendingKick {
     std::vector<std::pair<Vector2D, int>> model_opponents;  // position, pos_count
     std::map<int, Vector2D> true_opponents;                 // by unum, team frame
     Vector2D ball;                                          // true, team frame
+    Vector2D kicker;                                        // the model's self
+    // WorldModel::dirCount by direction sector from the kicker, at the kick.
+    std::array<int, WorldModel::kDirSectors> dir_count{};
+    // Whether the direction from the kicker toward `to` was looked at lately.
+    bool looked(const Vector2D& to) const {
+        const double d = AngleDeg::normalize((to - kicker).th().degree()) + 180.0;
+        const int i = std::clamp(static_cast<int>(d / WorldModel::kDirSectorDeg), 0,
+                                 WorldModel::kDirSectors - 1);
+        return dir_count[static_cast<std::size_t>(i)] <= Report::kLookedCycles;
+    }
 };
 
 // The next player other than the kicker within his kickable area of the true ball decides
@@ -233,11 +253,16 @@ bool settleKick(const WorldModel& wm, const FullStateMessage& truth, const Pendi
         if (wm.toTeamFrame({tp.x, tp.y}).dist(ball) > typeOf(g, tp).kickableArea(g.server_param)) {
             continue;
         }
+        const bool looked = k.looked(wm.toTeamFrame({tp.x, tp.y}));
         if (tp.side == wm.self().side) {
-            if (tp.unum != wm.self().unum) ++r.kicks_kept;
+            if (tp.unum != wm.self().unum) {
+                ++r.kicks_kept;
+                ++(looked ? r.looked_kept : r.blind_kept);
+            }
             return false;  // a teammate's, or ours again (a dribble: not judged)
         }
         ++r.kicks_lost;
+        ++(looked ? r.looked_lost : r.blind_lost);
         const auto it = k.true_opponents.find(tp.unum);
         if (it == k.true_opponents.end()) return false;
         const Vector2D then = it->second;
@@ -292,6 +317,11 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
                 PendingKick k;
                 k.cycle = truth->time;
                 k.ball = wm.toTeamFrame({truth->ball_x, truth->ball_y});
+                k.kicker = wm.self().pos;
+                for (int i = 0; i < WorldModel::kDirSectors; ++i) {
+                    k.dir_count[static_cast<std::size_t>(i)] =
+                        wm.dirCount(-180.0 + WorldModel::kDirSectorDeg * (i + 0.5));
+                }
                 for (const PlayerObject* o : wm.opponents()) {
                     k.model_opponents.emplace_back(o->pos, o->pos_count);
                 }
@@ -502,6 +532,11 @@ int main(int argc, char** argv) {
                     total.lost_stale[i], total.lost_missing[i]);
     }
     std::printf(
+        "\nthe same kicks by the direction the ball went (kicker to the player who got it): "
+        "looked at within the last %d cycle(s): kept %ld lost %ld; not: kept %ld lost %ld",
+        Report::kLookedCycles, total.looked_kept, total.looked_lost, total.blind_kept,
+        total.blind_lost);
+    std::printf(
         "\nintercept table against the truth's (cycles, model minus truth; whose ball at "
         "a lead of %d):\n",
         Report::kLead);
@@ -520,7 +555,8 @@ int main(int argc, char** argv) {
         "self_pos_mean=%.4f self_pos_p95=%.4f body_dir_mean=%.3f self_vel_mean=%.4f "
         "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f identified=%.3f "
         "recovery_mean=%.4f whose_agree_near=%.3f theirs_err_near=%.2f kicks_kept=%ld "
-        "kicks_lost=%ld kicks_lost_unseen=%ld cycles=%ld\n",
+        "kicks_lost=%ld kicks_lost_unseen=%ld kicks_blind_lost=%ld kicks_blind_kept=%ld "
+        "cycles=%ld\n",
         total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(), total.self_vel.mean(),
         total.ball_pos.mean(), total.ball_vel.mean(), total.players_pos.mean(),
         total.identity_total ? double(total.identified) / double(total.identity_total) : 0.0,
@@ -529,6 +565,6 @@ int main(int argc, char** argv) {
         total.icpt[0].theirs_err.mean(), total.kicks_kept, total.kicks_lost,
         total.lost_missing[0] + total.lost_missing[1] + total.lost_missing[2] +
             total.lost_stale[0] + total.lost_stale[1] + total.lost_stale[2],
-        total.cycles);
+        total.blind_lost, total.blind_kept, total.cycles);
     return failures == 0 ? 0 : 1;
 }
