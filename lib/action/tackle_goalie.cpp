@@ -84,7 +84,8 @@ GoalieMove::Reach GoalieMove::Reach::of(const ServerParam& sp, const PlayerType&
     return r;
 }
 
-double GoalieMove::coverMargin(const Vector2D& ball, const Vector2D& g, const Reach& r) {
+double GoalieMove::coverMargin(const Vector2D& ball, const Vector2D& g, const Reach& r,
+                               double stop_below) {
     const double line = -ServerParam::PITCH_HALF_LENGTH;
     double worst = 1e9;
     for (double y = -r.goal_half_width + 0.3; y <= r.goal_half_width - 0.3 + 1e-9; y += 0.5) {
@@ -101,6 +102,7 @@ double GoalieMove::coverMargin(const Vector2D& ball, const Vector2D& g, const Re
                             r.catch_reach + r.moved[static_cast<std::size_t>(k - 1)] - b.dist(g));
         }
         worst = std::min(worst, best);
+        if (worst < stop_below) return worst;
     }
     return worst;
 }
@@ -125,6 +127,39 @@ Vector2D GoalieMove::coverPoint(const Vector2D& ball, double depth, const Reach&
             best = p;
             best_margin = m;
         }
+    }
+    // Off the bisector: a wide ball close in is covered from near the near post, where the
+    // bisector's point (a circle round the goal centre) leaves the near corner metres out of
+    // reach (against helios-base 43% of shots from beyond |y| 8 inside x -42 went in). The
+    // best worst-shot margin over a grid in front of the goal, refined round its best point.
+    if (best_margin < 0.0 &&
+        ball.dist(Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0)) <= kGridRange) {
+        const double y_max = r.goal_half_width + 1.5;
+        Vector2D grid_best = best;
+        double grid_margin = -1e9;
+        auto tryPoint = [&](const Vector2D& p) {
+            if (p.x < -ServerParam::PITCH_HALF_LENGTH + 0.5 || p.x > max_x ||
+                std::fabs(p.y) > y_max || p.dist(ball) < 2.5) {
+                return;
+            }
+            const double m = coverMargin(ball, p, r, grid_margin - 0.05);
+            // Level (within 5 cm), the one nearer the guard point.
+            if (m > grid_margin + 0.05 ||
+                (m > grid_margin - 0.05 && p.dist(deep) < grid_best.dist(deep))) {
+                grid_margin = std::max(grid_margin, m);
+                grid_best = p;
+            }
+        };
+        for (double x = -ServerParam::PITCH_HALF_LENGTH + 0.5; x <= max_x + 1e-9; x += 0.5) {
+            for (double y = -y_max; y <= y_max + 1e-9; y += 0.5) tryPoint(Vector2D(x, y));
+        }
+        const Vector2D coarse = grid_best;
+        for (double dx = -0.375; dx <= 0.375 + 1e-9; dx += 0.125) {
+            for (double dy = -0.375; dy <= 0.375 + 1e-9; dy += 0.125) {
+                tryPoint(coarse + Vector2D(dx, dy));
+            }
+        }
+        if (grid_margin >= kMaxShortfall && grid_margin > best_margin + 0.1) return grid_best;
     }
     // Far from covering anyway (a central ball from 16 m): coming out gains little and leaves
     // the goal to a pass or a dribble round him.
@@ -153,6 +188,7 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
                                                  int horizon) {
     const PlayerModel& pm = ctx.player();
     const BallModel& bm = ctx.ballModel();
+    const CatchModel cm(ctx.sp(), ctx.type());
     std::vector<Vector2D> path;  // ball at cycles 1..n, until it crosses the goal line
     BallState b = ctx.ball();
     for (int k = 1; k <= horizon; ++k) {
@@ -161,37 +197,67 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
         path.push_back(b.pos);
     }
     if (path.empty()) return std::nullopt;
-    auto firstWithin = [&](const std::function<PlayerState(const PlayerState&)>& step, double r) {
-        PlayerState s = ctx.self();
-        for (std::size_t k = 0; k < path.size(); ++k) {
+    // Within `r` and inside a catch rectangle the body allows (narrowed like the length).
+    auto within = [&](const PlayerState& s, const Vector2D& ball, double r) {
+        if (s.pos.dist(ball) > r) return false;
+        const Vector2D rel = cm.catchFrame(s.pos, s.body, cm.dirToward(s.pos, s.body, ball), ball);
+        return rel.x >= 0.0 && std::fabs(rel.y) <= 0.5 * cm.width() * (r / reach);
+    };
+    // The first cycle the ball is within `r`, from `start` (after `spent` cycles) on.
+    auto firstWithin = [&](const PlayerState& start, int spent,
+                           const std::function<PlayerState(const PlayerState&)>& step, double r) {
+        PlayerState s = start;
+        for (std::size_t k = static_cast<std::size_t>(spent); k < path.size(); ++k) {
             s = step(s);
-            if (s.pos.dist(path[k]) <= r) return static_cast<int>(k) + 1;
+            if (within(s, path[k], r)) return static_cast<int>(k) + 1;
         }
         return -1;
     };
     // Every 15 degrees, plus straight at each point of the path (rounded to the dash step).
-    std::vector<double> dirs;
-    for (double d = -180.0; d < 180.0; d += 15.0) dirs.push_back(d);
     const double step = std::max(1.0, ctx.sp().dash_angle_step);
-    for (const Vector2D& p : path) {
-        const double rel = ((p - ctx.self().pos).th() - ctx.self().body).degree();
-        dirs.push_back(std::round(rel / step) * step);
-    }
+    auto dirsFrom = [&](const PlayerState& s) {
+        std::vector<double> dirs;
+        for (double d = -180.0; d < 180.0; d += 15.0) dirs.push_back(d);
+        for (const Vector2D& p : path) {
+            const double rel = ((p - s.pos).th() - s.body).degree();
+            dirs.push_back(std::round(rel / step) * step);
+        }
+        return dirs;
+    };
+    // Turned to face the ball, one cycle spent (the turn's step of the path is not counted:
+    // a ball within reach then cannot be caught by this plan anyway).
+    const double want = ((ctx.ball().pos - ctx.self().pos).th() - ctx.self().body).degree();
+    const double turn_moment = std::clamp(want * (1.0 + pm.inertiaMoment() * ctx.self().vel.r()),
+                                          ctx.sp().minmoment, ctx.sp().maxmoment);
+    const PlayerState turned = pm.turn(ctx.self(), turn_moment);
     // The ball well inside the reach first (the seen ball is off by a few decimetres: a plan
     // that gets it only at the edge fails half the time), then anywhere within it.
     for (double r : {kSolidShare * reach, reach}) {
         std::optional<Plan> best;
-        const int wait = firstWithin([&](const PlayerState& s) { return pm.idle(s); }, r);
-        if (wait > 0) best = Plan{0.0, true, wait};
-        for (double d : dirs) {
-            const int k = firstWithin(
-                [&](const PlayerState& s) { return pm.dash(s, ctx.sp().max_dash_power, d); }, r);
-            if (k <= 0) continue;
-            // Sooner wins; level, the smaller turn away from straight ahead (a forward dash).
-            if (!best || k < best->cycle ||
-                (k == best->cycle && !best->wait && std::fabs(d) < std::fabs(best->dash_dir))) {
-                best = Plan{d, false, k};
+        auto consider = [&](const Plan& p) {
+            // Sooner wins; level, no turn, then the smaller turn away from straight ahead.
+            if (!best || p.cycle < best->cycle ||
+                (p.cycle == best->cycle && !best->wait &&
+                 (best->turn_moment.has_value() > p.turn_moment.has_value() ||
+                  (best->turn_moment.has_value() == p.turn_moment.has_value() &&
+                   (p.wait || std::fabs(p.dash_dir) < std::fabs(best->dash_dir)))))) {
+                best = p;
             }
+        };
+        const auto idle = [&](const PlayerState& s) { return pm.idle(s); };
+        const int wait = firstWithin(ctx.self(), 0, idle, r);
+        if (wait > 0) best = Plan{0.0, true, wait, std::nullopt};
+        for (double d : dirsFrom(ctx.self())) {
+            const int k = firstWithin(
+                ctx.self(), 0,
+                [&](const PlayerState& s) { return pm.dash(s, ctx.sp().max_dash_power, d); }, r);
+            if (k > 0) consider(Plan{d, false, k, std::nullopt});
+        }
+        for (double d : dirsFrom(turned)) {
+            const int k = firstWithin(
+                turned, 1,
+                [&](const PlayerState& s) { return pm.dash(s, ctx.sp().max_dash_power, d); }, r);
+            if (k > 0) consider(Plan{d, false, k, turn_moment});
         }
         if (best) return best;
     }
@@ -205,6 +271,10 @@ bool GoalieSave::execute(const WorldModel& world, CommandBuffer& commands) const
     const auto p = plan(ctx, selfPlayerType(world).reliableCatchLength(world.game().server_param));
     if (!p) return false;
     if (p->wait) return true;  // on its path already: no turn (it would cost the next dash)
+    if (p->turn_moment) {
+        commands.setBody(command::turn(*p->turn_moment));
+        return true;
+    }
     commands.setBody(command::dash(world.game().server_param.max_dash_power, p->dash_dir));
     return true;
 }

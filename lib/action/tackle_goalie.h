@@ -63,25 +63,37 @@ struct GoalieMove {
     // every shot is reachable; if none, the one with the least shortfall, unless that still
     // leaves more than kMaxShortfall metres (then the guard point). Never more than
     // kMaxCoverShift from the guard point, nor nearer the ball than 2.5 m, nor out of the goal
-    // area's depth plus 3 m.
+    // area's depth plus 3 m. With the ball within kGridRange of the goal and some shot still
+    // out of reach, the point off the bisector (toward the near post) with the best worst-shot
+    // margin, when that beats the bisector's by 0.1 m and is within kMaxShortfall.
     static Vector2D coverPoint(const Vector2D& ball, double depth, const Reach& r);
     static constexpr double kMaxShortfall = -0.5;
     static constexpr double kMaxCoverShift = 2.0;  // metres from the guard point at most
+    // Within this distance of the goal centre the point may leave the bisector (see coverPoint).
+    static constexpr double kGridRange = 25.0;
     // The worst shot's margin from goalie position `g` (< 0: some shot gets past him).
-    static double coverMargin(const Vector2D& ball, const Vector2D& g, const Reach& r);
+    // Stops early (returning a value below it) once the margin is known to be below stop_below.
+    static double coverMargin(const Vector2D& ball, const Vector2D& g, const Reach& r,
+                              double stop_below = -1e9);
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
 };
 
 // A shot on its way into our goal: the full-power dash, in whichever direction the v19 dash
 // allows (side and back dashes at their reduced rates), that brings the ball within the
-// goalie's reliable catch reach soonest before it crosses the line. No turn: a turn costs a
-// cycle the shot does not leave (the generic intercept turns first, and on a noisy fast ball
-// turns again every cycle).
+// goalie's reliable catch reach soonest before it crosses the line, and inside a catch
+// rectangle his body allows: catch directions span only body +-90 degrees, so a ball that
+// reaches him behind his body is not caught (against helios-base 30 of 271 goals passed
+// within 1.4 m of our goalie that way). Without a turn if a dash does it: a turn costs a cycle
+// the shot seldom leaves (the generic intercept turns first, and on a noisy fast ball turns
+// again every cycle); else one turn to face the ball, then the dashes.
 struct GoalieSave {
     struct Plan {
         double dash_dir = 0.0;  // relative to the body, degrees; meaningless when wait
         bool wait = false;      // the ball comes within reach without a dash
         int cycle = 0;          // when the ball is within reach
+        // Turn first (this moment), then the dashes: the ball would reach him behind his body,
+        // where no catch direction (body +-90 degrees) covers it.
+        std::optional<double> turn_moment;
     };
     // Plans that bring the ball within kSolidShare of the reach come first.
     static constexpr double kSolidShare = 0.6;

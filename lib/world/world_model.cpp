@@ -754,6 +754,7 @@ void WorldModel::onFullState(const FullStateMessage& m) {
     // its players, to measure what exact knowledge of them is worth.
     const bool all = fullstate_use_ == FullstateUse::All;
     if (all) {
+        dir_count_.fill(0);  // every direction known, as if looked at this cycle
         ball_filter_.reset(toTeamFrame({m.ball_x, m.ball_y}), 1e-6,
                            toTeamFrame({m.ball_vx, m.ball_vy}), 1e-6);
         ball_.pos = ball_filter_.pos();
@@ -763,10 +764,9 @@ void WorldModel::onFullState(const FullStateMessage& m) {
     players_.clear();
     const double decay = selfType().player_decay;
     // SharedAtBall: the ball (from our own senses) near enough to be ours to play.
-    const bool team_sight =
-        fullstate_use_ == FullstateUse::Shared ||
-        (fullstate_use_ == FullstateUse::SharedAtBall && ball_.known() &&
-         ball_.pos.dist(self_.pos) < kAtBallDist);
+    const bool team_sight = fullstate_use_ == FullstateUse::Shared ||
+                            (fullstate_use_ == FullstateUse::SharedAtBall && ball_.known() &&
+                             ball_.pos.dist(self_.pos) < kAtBallDist);
     for (const FullStatePlayer& fp : m.players) {
         const Vector2D pos = toTeamFrame({fp.x, fp.y});
         const Vector2D vel = toTeamFrame({fp.vx, fp.vy});

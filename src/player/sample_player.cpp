@@ -64,6 +64,16 @@ void SamplePlayer::lookAtBall(CommandBuffer& commands) {
     if (!world().ball().known()) return;
     // View width by the ball's distance and the play, then a neck that keeps the ball in view
     // and looks at the stalest nearby players (aimed from this cycle's body command).
+    if (look_point_) {
+        // Looking before a kick (the ball at our feet is felt anyway): the narrow cone, so
+        // the see comes next cycle.
+        if (world().self().view_width != ViewWidth::Narrow) {
+            commands.setView(command::changeView(ViewWidth::Narrow));
+        }
+        NeckToPoint{*look_point_}.execute(world(), commands);
+        look_point_.reset();
+        return;
+    }
     ChangeView().execute(world(), commands);
     NeckBallAndPlayers().execute(world(), commands);
 }
@@ -270,18 +280,24 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
                             " ms " + std::to_string(result.elapsed_ms));
         debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
                         first.target.x, first.target.y, "red");
-        // From our own third a risky pass or dribble is a gift: only a clearly safe one, else
-        // clear (below).
+        // From our own third a risky pass or dribble is a gift: only a clearly safe one (2
+        // cycles of margin), else clear (below). At 3 cycles most of them were cleared, and
+        // the clears were what they won back there: against helios-base 7.2 goals a game
+        // over 4 paired runs of 10, against 7.7.
         const bool safe_hold = first.kind == chain::Kind::Hold && may_hold;
         const bool risky = world().ball().pos.x < -25.0 && first.kind != chain::Kind::Shoot &&
-                           first.kind != chain::Kind::Clear && first.safety_margin < 3 &&
-                           !safe_hold;
+                           first.kind != chain::Kind::Clear &&
+                           first.safety_margin < kOwnThirdSafeMargin && !safe_hold;
         // A goal kick must leave our area in one go: the taker may not kick it again after a
         // dash before it has (free_kick_fault), and nobody else may play it there.
         const bool goal_kick =
             game().mode == PlayMode::GoalKickLeft || game().mode == PlayMode::GoalKickRight;
         const bool stays_in_area =
             goal_kick && ServerParam::inOurPenaltyArea(first.target.x, first.target.y, 1.0);
+        if (!risky && !stays_in_area && first.kind != chain::Kind::Hold &&
+            first.kind != chain::Kind::Shoot && lookBeforeKick(first.target, commands)) {
+            return true;
+        }
         if (!risky && !stays_in_area && execute(first, commands)) {
             if (set_play) set_play_kick_cycle_ = game().time.cycle;
             noteHold(first.kind == chain::Kind::Hold);
@@ -298,11 +314,59 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     }
     // Nothing planned, or the plan too risky here: in our half the ball goes long and wide,
     // never 15 m up the middle.
+    if (world().ball().pos.x < 0.0) {
+        const ActionContext actx(world());
+        if (const auto clear = ClearBall::plan(actx)) {
+            const Vector2D to = world().ball().pos + Vector2D::polar2vector(20.0, clear->first);
+            if (lookBeforeKick(to, commands)) return true;
+        }
+    }
     if (world().ball().pos.x < 0.0 && ClearBall().execute(world(), commands)) {
         if (set_play) set_play_kick_cycle_ = game().time.cycle;
         return true;
     }
     return kickTowardGoal(commands);
+}
+
+bool SamplePlayer::lookBeforeKick(const Vector2D& target, CommandBuffer& commands) {
+    // Against helios-base our kicks toward a player we had not looked at for 6+ cycles were
+    // lost half the time (15% when seen within 5), and most were made with their nearest 4+
+    // cycles away. So a kick down a lane not looked at lately, with a cycle to spare, waits:
+    // keep the ball and look there (the neck, or a turn when it is behind us), and decide
+    // again next cycle with the new sight. Once per spell at the ball (after a hold, no more).
+    if (game().mode != PlayMode::PlayOn || hold_streak_ != 0) return false;
+    const InterceptResult* opp = world().fastestOpponent();
+    if (opp && opp->cycle < kLookSpareCycles) return false;
+    const Vector2D& ball = world().ball().pos;
+    const double dir = (target - ball).th().degree();
+    double unseen = 0.0;
+    int n = 0;
+    for (double a = -15.0; a <= 15.0 + 1e-9; a += 5.0, ++n) {
+        unseen += std::min(world().dirCount(dir + a), 10);
+    }
+    if (unseen / n < kLookUnseenCycles) return false;
+    const ServerParam& sp = game().server_param;
+    const double rel = AngleDeg::normalize(dir - world().self().body);
+    const bool neck_reaches =
+        std::fabs(rel) <= sp.maxneckang + visibleHalfAngle(ViewWidth::Narrow) - 5.0;
+    if (neck_reaches) {
+        HoldBall hold;
+        hold.table = &kickTable();
+        if (!hold.execute(world(), commands)) return false;
+    } else {
+        // Behind us: a turn, only with time to spare and the ball still at our feet after it.
+        if (opp && opp->cycle < kLookTurnSpareCycles) return false;
+        const SelfObject& me = world().self();
+        const Vector2D ball_next = ball + world().ball().vel;
+        const double keep = selfPlayerType(world()).kickableArea(sp) - 0.25;
+        if (ball_next.dist(me.pos + me.vel) > keep) return false;
+        TurnToAngle{AngleDeg(dir), 1.0}.execute(world(), commands);
+        if (commands.body().empty()) return false;
+    }
+    noteHold(true);
+    look_point_ = ball + Vector2D::polar2vector(15.0, AngleDeg(dir));
+    debugLog().text(DebugLog::kActionChain, "look before the kick toward " + std::to_string(dir));
+    return true;
 }
 
 void SamplePlayer::decide(CommandBuffer& commands) {

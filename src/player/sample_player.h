@@ -128,7 +128,14 @@ class SamplePlayer final : public PlayerAgent {
     int set_play_kick_cycle_ = -1;  // when we last restarted play with a kick
     int mode_since_ = 0;            // cycle the current play mode began
     PlayMode last_mode_ = PlayMode::BeforeKickOff;
-    std::optional<comm::PassItem> announced_pass_;  // told to the receiver next
+    // Where the neck looks this cycle instead of its usual choice (set by lookBeforeKick).
+    std::optional<Vector2D> look_point_;
+    bool lookBeforeKick(const Vector2D& target, CommandBuffer& commands);
+    static constexpr int kOwnThirdSafeMargin = 2;     // cycles, for a pass or dribble there
+    static constexpr double kLookUnseenCycles = 6.0;  // mean over the lane's +-15 degrees
+    static constexpr int kLookSpareCycles = 2;        // their fastest at least this far off
+    static constexpr int kLookTurnSpareCycles = 4;    // to turn for a lane behind us
+    std::optional<comm::PassItem> announced_pass_;    // told to the receiver next
     std::unique_ptr<KickTable> kick_table_;
 };
 

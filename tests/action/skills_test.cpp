@@ -2,10 +2,12 @@
 // and single decisions against hand-worked expectations.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "../common/world_feed.h"
 #include "action/action.h"
+#include "physics/catch_model.h"
 #include "protocol/player_command.h"
 #include "test_world.h"
 
@@ -230,6 +232,31 @@ TEST(ClearBall, KicksHardAwayFromTheOpponentsLine) {
     EXPECT_GT(p->second.power, 90.0);
 }
 
+TEST(ClearBall, AvoidsADirectionNotLookedAtLately) {
+    // Nobody seen: the hardest kick, about straight ahead. With the directions round it not
+    // looked at for 10 cycles (where an unknown man may stand) it goes elsewhere.
+    Scene s;
+    s.self_pos = {-40.0, 0.0};
+    s.ball = {-39.4, 0.0};
+    ActionContext ctx(test::makeWorld(s));
+    const auto open = ClearBall::plan(ctx);
+    ASSERT_TRUE(open);
+    const double straight = open->first.degree();
+    std::array<int, WorldModel::kDirSectors> counts{};
+    for (int i = 0; i < WorldModel::kDirSectors; ++i) {
+        const double centre = -180.0 + WorldModel::kDirSectorDeg * (i + 0.5);
+        if (std::fabs(AngleDeg::normalize(centre - straight)) < 30.0) {
+            counts[static_cast<std::size_t>(i)] = 10;
+        }
+    }
+    ctx.setDirCounts(counts);
+    const auto blind = ClearBall::plan(ctx);
+    ASSERT_TRUE(blind);
+    EXPECT_GE(std::fabs(AngleDeg::normalize(blind->first.degree() - straight)), 30.0);
+    EXPECT_EQ(ctx.dirCount(straight), 10);
+    EXPECT_EQ(ctx.dirCount(straight + 90.0), 0);
+}
+
 TEST(ClearBall, NeverAlongOurGoalLineFromTheByline) {
     // A game's scene: by our byline, the ball rolling out behind him, them in front. The old
     // clear went at 86 degrees, along the goal line past the mouth, and they scored from it.
@@ -358,6 +385,52 @@ TEST(Goalie, SavesAShotWithoutTurningWhenSquareToTheBall) {
     EXPECT_FALSE(GoalieSave::plan(ActionContext(sp, type, self, ball), reach));
 }
 
+TEST(Goalie, EverySavePlanEndsWithTheBallInACatchRectangle) {
+    // Catch directions span body +-90 degrees (min/max_catch_angle): a ball within reach behind
+    // his body is no catch. Goalies on and beside the shot's path, every 15 degrees of body:
+    // each plan, played out with the physics model, has the ball inside a catch rectangle at
+    // its cycle; some need the turn first.
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    const PlayerModel pm(sp, type);
+    const BallModel bm(sp);
+    const CatchModel cm(sp, type);
+    const BallState ball{{-36.0, 4.3}, {-2.9, 0.24}};
+    const double reach = type.reliableCatchLength(sp);
+    int plans = 0, turns = 0, outside = 0;
+    for (double x = -47.0; x <= -39.0; x += 1.0) {
+        for (double off = -1.5; off <= 1.5; off += 0.5) {
+            for (double body = -180.0; body < 180.0; body += 15.0) {
+                PlayerState self;
+                self.pos = {x, 4.3 + 0.06 * (x + 36.0) * -1.0 + off};
+                self.body = AngleDeg(body);
+                self.stamina = sp.stamina_max;
+                const auto p = GoalieSave::plan(ActionContext(sp, type, self, ball), reach);
+                if (!p) continue;
+                ++plans;
+                PlayerState s = self;
+                BallState b = ball;
+                for (int k = 1; k <= p->cycle; ++k) {
+                    if (k == 1 && p->turn_moment) {
+                        s = pm.turn(s, *p->turn_moment);
+                    } else if (p->wait) {
+                        s = pm.idle(s);
+                    } else {
+                        s = pm.dash(s, sp.max_dash_power, p->dash_dir);
+                    }
+                    b = bm.step(b);
+                }
+                const double dir = cm.dirToward(s.pos, s.body, b.pos);
+                if (cm.probability(s.pos, s.body, dir, b.pos) <= 0.0) ++outside;
+                if (p->turn_moment) ++turns;
+            }
+        }
+    }
+    EXPECT_GT(plans, 100);
+    EXPECT_EQ(outside, 0);
+    EXPECT_GT(turns, 0);
+}
+
 // ---------------------------------------------------------------- neck, view
 
 TEST(Neck, LooksAtTheBallFromWhereTheBodyWillFace) {
@@ -464,25 +537,26 @@ TEST(Goalie, CoverPointLeavesNoShotOutOfReach) {
     EXPECT_NEAR(GoalieMove::coverPoint(far, 4.0, r).dist(GoalieMove::guardPoint(far, 4.0)), 0.0,
                 1e-9);
     // Wide and close, where most goals against us were scored: the depth rule's point (1.2 m
-    // off the line, 3 m from the near post) lets shots past; the cover point, further out on
-    // the same bisector (at most kMaxCoverShift), leaves less of the mouth out of reach.
+    // off the line, 3 m from the near post) lets shots into the near corner past him; the
+    // cover point, toward the near post, leaves none of the mouth out of reach.
+    const double max_x = -ServerParam::PITCH_HALF_LENGTH + ServerParam::GOAL_AREA_LENGTH + 3.0;
     for (const Vector2D& b :
-         {Vector2D(-46.0, 11.0), Vector2D(-44.8, 11.7), Vector2D(-45.0, -12.0)}) {
+         {Vector2D(-46.0, 11.0), Vector2D(-44.8, 11.7), Vector2D(-45.0, -12.0),
+          Vector2D(-48.4, -12.6), Vector2D(-50.4, -12.8), Vector2D(-47.5, -9.7)}) {
         const Vector2D deep = GoalieMove::guardPoint(b, 4.0);
         const Vector2D cover = GoalieMove::coverPoint(b, 4.0, r);
-        const double before = GoalieMove::coverMargin(b, deep, r);
-        EXPECT_LT(before, 0.0) << b.x << " " << b.y;
-        EXPECT_GT(GoalieMove::coverMargin(b, cover, r), before + 0.1) << b.x << " " << b.y;
-        EXPECT_LT(cover.dist(b), deep.dist(b));
-        EXPECT_LE(cover.dist(deep), GoalieMove::kMaxCoverShift + 1e-9);
+        EXPECT_LT(GoalieMove::coverMargin(b, deep, r), 0.0) << b.x << " " << b.y;
+        EXPECT_GE(GoalieMove::coverMargin(b, cover, r), -0.05) << b.x << " " << b.y;
         EXPECT_GT(cover.dist(b), 2.5);
-        // Still on the bisector.
-        const double a1 = (Vector2D(-52.5, 7.01) - b).th().degree();
-        const double a2 = (Vector2D(-52.5, -7.01) - b).th().degree();
-        const double ag = (cover - b).th().degree();
-        EXPECT_NEAR(std::fabs(AngleDeg(a1 - ag).degree()), std::fabs(AngleDeg(ag - a2).degree()),
-                    1e-6);
+        EXPECT_LE(cover.x, max_x + 1e-9);
+        EXPECT_GT(cover.y * b.y, 0.0);  // the near post's side
+        EXPECT_GT(std::fabs(cover.y), std::fabs(deep.y));
     }
+    // A central ball 16 m out: no point covers the corners; coming out gains little and leaves
+    // the goal to a pass or a dribble round him (the guard point).
+    const Vector2D centre(-36.5, 0.0);
+    EXPECT_NEAR(GoalieMove::coverPoint(centre, 4.0, r).dist(GoalieMove::guardPoint(centre, 4.0)),
+                0.0, 1e-9);
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // Skills: building the kick table, one smart-kick decision, one intercept-table update (22
-// players), one intercept plan for self.
+// players), one intercept plan for self, the goalie's cover point (a wide ball close in: the
+// grid search off the bisector; a central one: the bisector alone).
 #include <benchmark/benchmark.h>
 
 #include <vector>
 
 #include "action/intercept.h"
 #include "action/kick_table.h"
+#include "action/tackle_goalie.h"
 #include "world/intercept_table.h"
 
 namespace {
@@ -92,6 +94,16 @@ void BM_InterceptPlanSelf(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_InterceptPlanSelf);
+
+void BM_GoalieCoverPoint(benchmark::State& state) {
+    const GoalieMove::Reach r = GoalieMove::Reach::of(sp(), type());
+    const Vector2D ball = state.range(0) ? Vector2D(-47.5, -9.7) : Vector2D(-36.5, 0.0);
+    for (auto _ : state) {
+        const Vector2D p = GoalieMove::coverPoint(ball, 4.0, r);
+        benchmark::DoNotOptimize(p);
+    }
+}
+BENCHMARK(BM_GoalieCoverPoint)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -3,12 +3,11 @@
 
 #include <cmath>
 
+#include "../action/test_world.h"
 #include "chain_action/chain_search.h"
 #include "chain_action/field_evaluator.h"
 #include "chain_action/generators.h"
 #include "chain_action/state_builder.h"
-
-#include "../action/test_world.h"
 
 namespace ss2d::chain {
 namespace {
@@ -67,6 +66,35 @@ TEST(PassGenerator, AnOpponentOnTheLineBlocksTheDirectPass) {
         EXPECT_FALSE(c.action.kind == Kind::Pass && c.action.to == 9)
             << "a pass through an opponent's feet";
     }
+}
+
+TEST(PassGenerator, NoLongPassDownALaneNobodyHasLookedAtLately) {
+    // Against helios-base our kicks toward a man unseen for 6+ cycles were lost half the time:
+    // a lane (+-15 degrees) not looked at for 6 cycles on average may hold a man we do not know.
+    Fixture f;
+    State s = f.holding(0.0, 0.0);
+    s.ours.push_back(f.mate(9, 15.0, 0.0));   // down the +x lane, 14.5 m
+    s.ours.push_back(f.mate(10, 0.0, 15.0));  // down the +y lane
+    s.view_known = true;
+    auto passesTo = [&](int unum) {
+        int n = 0;
+        for (const auto& c : run<PassGenerator>(s, f.ctx)) n += c.action.to == unum ? 1 : 0;
+        return n;
+    };
+    ASSERT_GT(passesTo(9), 0);  // everything seen this cycle
+    // Directions -40..40 degrees unseen for 8 cycles: no pass to 9 (nor lead passes round
+    // him); 10's lane is open.
+    for (int deg = -40; deg < 40; deg += 5) {
+        s.dir_unseen[static_cast<std::size_t>((deg + 180) / 5)] = 8;
+    }
+    EXPECT_EQ(passesTo(9), 0);
+    EXPECT_GT(passesTo(10), 0);
+    // Only the root state (the holder's own sight) says so: deeper in a plan it is unknown.
+    s.time = 3;
+    EXPECT_GT(passesTo(9), 0);
+    s.time = 0;
+    s.view_known = false;
+    EXPECT_GT(passesTo(9), 0);
 }
 
 TEST(ShootGenerator, AnEmptyGoalFromTheBoxIsShotAndAGoalieNarrowsTheChoice) {

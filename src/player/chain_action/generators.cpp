@@ -19,6 +19,13 @@ constexpr double kOwnAreaPassMargin = 3.0;  // no pass is received this close to
 constexpr double kShotRange = 30.0;         // metres from the goal centre
 constexpr int kShotReaction = 1;            // cycles before anyone reacts to a shot
 constexpr int kShotStaleCredit = 1;         // staleness credited to opponents on a shot
+// A pass lane (+-15 degrees) from the holder not looked at for this many cycles on average
+// (capped at 10 a direction): no pass longer than kBlindLaneMaxPass, and a shorter one (beyond
+// kBlindLaneMinPass) is planned with kBlindLanePenalty cycles less margin.
+constexpr double kBlindLaneCycles = 6.0;
+constexpr double kBlindLaneMinPass = 6.0;
+constexpr double kBlindLaneMaxPass = 10.0;
+constexpr int kBlindLanePenalty = 2;
 
 bool inField(const Vector2D& p, double margin = 1.0) {
     return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH - margin &&
@@ -169,7 +176,13 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 if (!v0 || *v0 > kMaxKickSpeed) continue;
                 if (s.one_kick && *v0 > 0.95 * s.oneKickSpeedToward(pt.pos)) continue;
                 if (*v0 * ball.decayPow(n) > kMaxArrivalSpeed) continue;
-                const int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n);
+                int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n);
+                if (s.time == 0 && s.view_known && dist > kBlindLaneMinPass &&
+                    s.unseenAround((pt.pos - s.ball).th().degree(), 15.0) >= kBlindLaneCycles) {
+                    // Down a lane nobody has looked at lately stands, as often as not, a man
+                    // we do not know: no long pass, a short one with less margin.
+                    opp = dist > kBlindLaneMaxPass ? 0 : opp - kBlindLanePenalty;
+                }
                 if (opp <= n) break;  // slower passes only get worse
                 Candidate c;
                 c.action = {pt.kind, s.holder, r.unum, pt.pos, *v0, n + 1, opp - n};
