@@ -67,8 +67,8 @@ struct ClearBall {
     static constexpr double kOverTouchlinePenalty = 2.0;
     // A direction not looked at lately may hold a man we do not know: over kUnseenFrom cycles
     // (averaged over +-10 degrees) it blocks like one, up to kUnseenBlock 5 cycles later.
-    // Against helios-base our kicks toward a player unseen for 6+ cycles were lost 54% of
-    // the time, 15% when seen within 5.
+    // Against helios-base our kicks toward a player unseen for 6+ cycles were lost 57% of
+    // the time, 12% when seen within 5 (wm_accuracy, one game).
     static constexpr double kUnseenFrom = 3.0;
     static constexpr double kUnseenBlock = 0.6;
 };

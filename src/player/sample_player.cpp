@@ -330,7 +330,7 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
 
 bool SamplePlayer::lookBeforeKick(const Vector2D& target, CommandBuffer& commands) {
     // Against helios-base our kicks toward a player we had not looked at for 6+ cycles were
-    // lost half the time (15% when seen within 5), and most were made with their nearest 4+
+    // lost 57% of the time (12% when seen within 5), and most were made with their nearest 4+
     // cycles away. So a kick down a lane not looked at lately, with a cycle to spare, waits:
     // keep the ball and look there (the neck, or a turn when it is behind us), and decide
     // again next cycle with the new sight. Once per spell at the ball (after a hold, no more).

@@ -70,7 +70,7 @@ struct Report {
     long lost_known[3] = {0, 0, 0}, lost_stale[3] = {0, 0, 0}, lost_missing[3] = {0, 0, 0};
     // The same kicks by where they went: toward a direction (from the kicker to the player
     // who got the ball) in his view within the last kLookedCycles, or not looked at for longer
-    // (against helios-base, one game: 15% of the first lost, 54% of the second).
+    // (against helios-base, one game: 12% of the first lost, 57% of the second).
     static constexpr int kLookedCycles = 5;
     long looked_kept = 0, looked_lost = 0, blind_kept = 0, blind_lost = 0;
     // Opponents on the ball (within kOnBall of it, the truth) by how far we are from the
