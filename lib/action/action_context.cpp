@@ -1,7 +1,5 @@
 #include "action/action_context.h"
 
-#include <algorithm>
-
 namespace ss2d {
 
 namespace {
@@ -45,17 +43,7 @@ ActionContext::ActionContext(const WorldModel& world)
         if (o->goalie) th.radius = std::max(th.radius, ot.reliableCatchableArea(sp));
         threats_.push_back(th);
     }
-    for (int i = 0; i < WorldModel::kDirSectors; ++i) {
-        dir_count_[static_cast<std::size_t>(i)] =
-            world.dirCount(-180.0 + WorldModel::kDirSectorDeg * (i + 0.5));
-    }
-}
-
-int ActionContext::dirCount(double dir_deg) const {
-    const double d = AngleDeg::normalize(dir_deg) + 180.0;
-    const int i =
-        std::clamp(static_cast<int>(d / WorldModel::kDirSectorDeg), 0, WorldModel::kDirSectors - 1);
-    return dir_count_[static_cast<std::size_t>(i)];
+    dir_count_ = world.dirCounts();
 }
 
 ActionContext::ActionContext(const ServerParam& sp, const PlayerType& type, const PlayerState& self,

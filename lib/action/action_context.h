@@ -3,7 +3,6 @@
 // Everything is in our team's frame (we attack +x), like the world model.
 #pragma once
 
-#include <array>
 #include <vector>
 
 #include "geom/vector2d.h"
@@ -45,12 +44,12 @@ class ActionContext {
 
     // Opponents known well enough to matter (seen within the last few cycles).
     const std::vector<Threat>& threats() const { return threats_; }
-    // Cycles since the direction (absolute, degrees) was last in our view cone, as the world
-    // model counts them (0 for a context built without a world).
-    int dirCount(double dir_deg) const;
+    // Cycles since each direction was last in our view cone, as the world model counts them
+    // (all 0 for a context built without a world).
+    const DirCounts& dirCounts() const { return dir_count_; }
+    int dirCount(double dir_deg) const { return dir_count_.at(dir_deg); }
     void setThreats(std::vector<Threat> t) { threats_ = std::move(t); }
-    // Index i is the sector from -180 + i * kDirSectorDeg degrees (for tests).
-    void setDirCounts(const std::array<int, WorldModel::kDirSectors>& c) { dir_count_ = c; }
+    void setDirCounts(const DirCounts& c) { dir_count_ = c; }
 
   private:
     const ServerParam* sp_;
@@ -60,7 +59,7 @@ class ActionContext {
     PlayerState self_;
     BallState ball_;
     std::vector<Threat> threats_;
-    std::array<int, WorldModel::kDirSectors> dir_count_{};
+    DirCounts dir_count_;
 };
 
 // Our player type as the world model knows it (type 0 if unknown).

@@ -150,10 +150,7 @@ std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionCon
             const double off = std::fabs((rel.th() - dir).degree());
             if (off < 25.0) block = std::max(block, (1.0 - off / 25.0) * (1.0 - dist / 35.0));
         }
-        double unseen = 0.0;
-        for (double a = -10.0; a <= 10.0 + 1e-9; a += 5.0)
-            unseen += std::min(ctx.dirCount(d + a), 10);
-        unseen /= 5.0;
+        const double unseen = ctx.dirCounts().meanAround(d, 10.0);
         // Independent of the men we know of: an unseen lane with one is worse than without.
         const double blind = kUnseenBlock * std::clamp((unseen - kUnseenFrom) / 5.0, 0.0, 1.0);
         block = 1.0 - (1.0 - block) * (1.0 - blind);

@@ -230,6 +230,8 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
     const double turn_moment = std::clamp(want * (1.0 + pm.inertiaMoment() * ctx.self().vel.r()),
                                           ctx.sp().minmoment, ctx.sp().maxmoment);
     const PlayerState turned = pm.turn(ctx.self(), turn_moment);
+    const std::vector<double> dirs = dirsFrom(ctx.self());
+    const std::vector<double> turned_dirs = dirsFrom(turned);
     // The ball well inside the reach first (the seen ball is off by a few decimetres: a plan
     // that gets it only at the edge fails half the time), then anywhere within it.
     for (double r : {kSolidShare * reach, reach}) {
@@ -247,13 +249,13 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
         const auto idle = [&](const PlayerState& s) { return pm.idle(s); };
         const int wait = firstWithin(ctx.self(), 0, idle, r);
         if (wait > 0) best = Plan{0.0, true, wait, std::nullopt};
-        for (double d : dirsFrom(ctx.self())) {
+        for (double d : dirs) {
             const int k = firstWithin(
                 ctx.self(), 0,
                 [&](const PlayerState& s) { return pm.dash(s, ctx.sp().max_dash_power, d); }, r);
             if (k > 0) consider(Plan{d, false, k, std::nullopt});
         }
-        for (double d : dirsFrom(turned)) {
+        for (double d : turned_dirs) {
             const int k = firstWithin(
                 turned, 1,
                 [&](const PlayerState& s) { return pm.dash(s, ctx.sp().max_dash_power, d); }, r);

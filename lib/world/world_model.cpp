@@ -344,7 +344,7 @@ void WorldModel::stepPlayers() {
     // Carried by their last step (players decay their velocity by player_decay each step).
     const double decay = selfType().player_decay;
     for (PlayerObject& p : players_) stepUnseen(p, decay);
-    for (int& c : dir_count_) c = std::min(c + 1, kForget);
+    dir_count_.age(kForget);
     players_.erase(
         std::remove_if(players_.begin(), players_.end(),
                        [](const PlayerObject& p) { return p.pos_count > kForgetPlayerCycles; }),
@@ -577,18 +577,12 @@ void WorldModel::updatePlayersFromSight(const SeeMessage& m) {
 void WorldModel::markSeenDirections() {
     const double half = visibleHalfAngle(self_.view_width);
     for (int i = 0; i < kDirSectors; ++i) {
-        const double centre = -180.0 + kDirSectorDeg * (i + 0.5);
+        const double centre = DirCounts::sectorCentre(i);
         // Wholly inside the cone: its centre half a sector from the edge.
         if (std::fabs(AngleDeg::normalize(centre - self_.head())) <= half - kDirSectorDeg * 0.5) {
-            dir_count_[static_cast<std::size_t>(i)] = 0;
+            dir_count_[i] = 0;
         }
     }
-}
-
-int WorldModel::dirCount(double dir_deg) const {
-    const double d = AngleDeg::normalize(dir_deg) + 180.0;
-    const int i = std::clamp(static_cast<int>(d / kDirSectorDeg), 0, kDirSectors - 1);
-    return dir_count_[static_cast<std::size_t>(i)];
 }
 
 bool WorldModel::inViewCone(const Vector2D& p, double margin_deg) const {

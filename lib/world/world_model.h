@@ -9,6 +9,7 @@
 #include "protocol/messages.h"
 #include "protocol/player_command.h"
 #include "world/ball_filter.h"
+#include "world/dir_counts.h"
 #include "world/game_state.h"
 #include "world/intercept_table.h"
 #include "world/self_localizer.h"
@@ -152,9 +153,10 @@ class WorldModel {
     // Cycles since the direction `dir_deg` (global, team frame) around self was last inside
     // the view cone of a see, in sectors of kDirSectorDeg; what a neck looks for beside the
     // players it already knows (a player never seen is in no list).
-    static constexpr int kDirSectors = 72;
-    static constexpr double kDirSectorDeg = 360.0 / kDirSectors;
-    int dirCount(double dir_deg) const;
+    static constexpr int kDirSectors = DirCounts::kSectors;
+    static constexpr double kDirSectorDeg = DirCounts::kSectorDeg;
+    int dirCount(double dir_deg) const { return dir_count_.at(dir_deg); }
+    const DirCounts& dirCounts() const { return dir_count_; }
 
     bool selfKickable() const;
     bool selfCatchable() const;
@@ -222,7 +224,7 @@ class WorldModel {
     mutable InterceptTable intercept_;
     mutable long intercept_generation_ = -1;
     long generation_ = 0;  // bumped by every sensor update
-    std::array<int, kDirSectors> dir_count_{};
+    DirCounts dir_count_;
     double offside_line_x_ = 0.0;
     double our_defence_line_x_ = 0.0;
     // Heard from teammates.

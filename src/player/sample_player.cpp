@@ -319,11 +319,10 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
         if (const auto clear = ClearBall::plan(actx)) {
             const Vector2D to = world().ball().pos + Vector2D::polar2vector(20.0, clear->first);
             if (lookBeforeKick(to, commands)) return true;
+            sendKick(clear->second, commands);
+            if (set_play) set_play_kick_cycle_ = game().time.cycle;
+            return true;
         }
-    }
-    if (world().ball().pos.x < 0.0 && ClearBall().execute(world(), commands)) {
-        if (set_play) set_play_kick_cycle_ = game().time.cycle;
-        return true;
     }
     return kickTowardGoal(commands);
 }
@@ -341,12 +340,7 @@ bool SamplePlayer::lookBeforeKick(const Vector2D& target, CommandBuffer& command
     if (opp && opp->cycle < kLookSpareCycles) return false;
     const Vector2D& ball = world().ball().pos;
     const double dir = (target - ball).th().degree();
-    double unseen = 0.0;
-    int n = 0;
-    for (double a = -15.0; a <= 15.0 + 1e-9; a += 5.0, ++n) {
-        unseen += std::min(world().dirCount(dir + a), 10);
-    }
-    if (unseen / n < kLookUnseenCycles) return false;
+    if (world().dirCounts().meanAround(dir, 15.0) < kLookUnseenCycles) return false;
     const ServerParam& sp = game().server_param;
     const double rel = AngleDeg::normalize(dir - world().self().body);
     const bool neck_reaches =

@@ -10,7 +10,6 @@
 //
 // The last line is a summary of key=value pairs.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -229,14 +228,10 @@ struct PendingKick {
     std::map<int, Vector2D> true_opponents;                 // by unum, team frame
     Vector2D ball;                                          // true, team frame
     Vector2D kicker;                                        // the model's self
-    // WorldModel::dirCount by direction sector from the kicker, at the kick.
-    std::array<int, WorldModel::kDirSectors> dir_count{};
+    DirCounts dir_count;                                    // the kicker's, at the kick
     // Whether the direction from the kicker toward `to` was looked at lately.
     bool looked(const Vector2D& to) const {
-        const double d = AngleDeg::normalize((to - kicker).th().degree()) + 180.0;
-        const int i = std::clamp(static_cast<int>(d / WorldModel::kDirSectorDeg), 0,
-                                 WorldModel::kDirSectors - 1);
-        return dir_count[static_cast<std::size_t>(i)] <= Report::kLookedCycles;
+        return dir_count.at((to - kicker).th().degree()) <= Report::kLookedCycles;
     }
 };
 
@@ -318,10 +313,7 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
                 k.cycle = truth->time;
                 k.ball = wm.toTeamFrame({truth->ball_x, truth->ball_y});
                 k.kicker = wm.self().pos;
-                for (int i = 0; i < WorldModel::kDirSectors; ++i) {
-                    k.dir_count[static_cast<std::size_t>(i)] =
-                        wm.dirCount(-180.0 + WorldModel::kDirSectorDeg * (i + 0.5));
-                }
+                k.dir_count = wm.dirCounts();
                 for (const PlayerObject* o : wm.opponents()) {
                     k.model_opponents.emplace_back(o->pos, o->pos_count);
                 }

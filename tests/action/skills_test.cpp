@@ -2,7 +2,6 @@
 // and single decisions against hand-worked expectations.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 
 #include "../common/world_feed.h"
@@ -242,11 +241,10 @@ TEST(ClearBall, AvoidsADirectionNotLookedAtLately) {
     const auto open = ClearBall::plan(ctx);
     ASSERT_TRUE(open);
     const double straight = open->first.degree();
-    std::array<int, WorldModel::kDirSectors> counts{};
-    for (int i = 0; i < WorldModel::kDirSectors; ++i) {
-        const double centre = -180.0 + WorldModel::kDirSectorDeg * (i + 0.5);
-        if (std::fabs(AngleDeg::normalize(centre - straight)) < 30.0) {
-            counts[static_cast<std::size_t>(i)] = 10;
+    DirCounts counts;
+    for (int i = 0; i < DirCounts::kSectors; ++i) {
+        if (std::fabs(AngleDeg::normalize(DirCounts::sectorCentre(i) - straight)) < 30.0) {
+            counts[i] = 10;
         }
     }
     ctx.setDirCounts(counts);

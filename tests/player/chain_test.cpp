@@ -85,7 +85,7 @@ TEST(PassGenerator, NoLongPassDownALaneNobodyHasLookedAtLately) {
     // Directions -40..40 degrees unseen for 8 cycles: no pass to 9 (nor lead passes round
     // him); 10's lane is open.
     for (int deg = -40; deg < 40; deg += 5) {
-        s.dir_unseen[static_cast<std::size_t>((deg + 180) / 5)] = 8;
+        s.dir_unseen[DirCounts::sector(deg)] = 8;
     }
     EXPECT_EQ(passesTo(9), 0);
     EXPECT_GT(passesTo(10), 0);

@@ -1,6 +1,5 @@
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -11,6 +10,7 @@
 #include "geom/vector2d.h"
 #include "param/player_type.h"
 #include "param/server_param.h"
+#include "world/dir_counts.h"
 
 namespace ss2d::chain {
 
@@ -46,24 +46,10 @@ struct State {
     }
     std::vector<Player> ours;
     std::vector<Player> theirs;
-    // At the root (time 0, the ball at our feet): cycles since each 5-degree direction from
-    // here was last in view (index 0 from -180 degrees); lanes nobody has looked down.
+    // At the root (time 0, the ball at our feet): cycles since each direction from here was
+    // last in view; lanes nobody has looked down.
     bool view_known = false;
-    std::array<int, 72> dir_unseen{};
-    int unseenToward(double deg) const {
-        const double d = AngleDeg::normalize(deg) + 180.0;
-        const int i = std::clamp(static_cast<int>(d / 5.0), 0, 71);
-        return dir_unseen[static_cast<std::size_t>(i)];
-    }
-    // The mean of unseenToward (each capped at 10) over deg +- half, every 5 degrees.
-    double unseenAround(double deg, double half) const {
-        double sum = 0.0;
-        int n = 0;
-        for (double a = -half; a <= half + 1e-9; a += 5.0, ++n) {
-            sum += std::min(unseenToward(deg + a), 10);
-        }
-        return n ? sum / n : 0.0;
-    }
+    DirCounts dir_unseen;
 
     const Player* teammate(int unum) const {
         for (const Player& p : ours) {

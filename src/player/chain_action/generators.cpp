@@ -178,7 +178,8 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 if (*v0 * ball.decayPow(n) > kMaxArrivalSpeed) continue;
                 int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n);
                 if (s.time == 0 && s.view_known && dist > kBlindLaneMinPass &&
-                    s.unseenAround((pt.pos - s.ball).th().degree(), 15.0) >= kBlindLaneCycles) {
+                    s.dir_unseen.meanAround((pt.pos - s.ball).th().degree(), 15.0) >=
+                        kBlindLaneCycles) {
                     // Down a lane nobody has looked at lately stands, as often as not, a man
                     // we do not know: no long pass, a short one with less margin.
                     opp = dist > kBlindLaneMaxPass ? 0 : opp - kBlindLanePenalty;

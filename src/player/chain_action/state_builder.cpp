@@ -44,9 +44,7 @@ State rootState(const WorldModel& wm, int max_pos_count) {
         }
     }
     s.view_known = true;
-    for (int i = 0; i < 72; ++i) {
-        s.dir_unseen[static_cast<std::size_t>(i)] = wm.dirCount(-180.0 + 5.0 * (i + 0.5));
-    }
+    s.dir_unseen = wm.dirCounts();
     s.ours.push_back({wm.self().unum, wm.self().pos, typeOf(wm.self().type), wm.self().goalie, 0,
                       wm.self().body, wm.self().vel});
     for (const PlayerObject* p : wm.teammates()) {
