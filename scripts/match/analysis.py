@@ -281,6 +281,39 @@ def loss_kind(game: Game, lost: Tuple[Touch, Touch, bool],
     return "pass"
 
 
+@dataclass
+class Pass:
+    kick: Touch
+    next: Touch  # the next touch, by another player
+    completed: bool  # that player is the kicker's teammate
+    forward: bool  # the ball left within 60 degrees of straight at the opponent goal line
+
+
+def passes(game: Game, side: str, touch_list: Optional[List[Touch]] = None,
+           min_speed: float = 1.2) -> List[Pass]:
+    """`side`'s passes in open play: kicks that sent the ball off at `min_speed` or more, up
+    to the next touch by another player with no restart between (a teammate's: completed; an
+    opponent's: lost). A kick the kicker touches again next is no pass (a dribble, or the
+    first kicks of a sequence). Against helios-base our midfield passes forward were lost
+    twice as often as theirs."""
+    ordered = _in_play_order(touches(game) if touch_list is None else touch_list)
+    by_cycle = {f.cycle: f for f in game.frames}
+    sign = 1.0 if side == "l" else -1.0
+    out: List[Pass] = []
+    for a, b in zip(ordered, ordered[1:]):
+        if a.side != side or a.kind != "kick" or (b.side == side and b.unum == a.unum):
+            continue
+        f = by_cycle.get(a.cycle)
+        if f is None or f.mode != "play_on" or _restart_between(game, a, b):
+            continue
+        vx, vy = f.ball[2], f.ball[3]
+        speed = math.hypot(vx, vy)
+        if speed < min_speed:
+            continue
+        out.append(Pass(a, b, b.side == side, sign * vx >= 0.5 * speed))
+    return out
+
+
 def _goal_x(shooter_side: str) -> float:
     """The x of the goal the side attacks (left attacks +x)."""
     return PITCH_HALF_LENGTH if shooter_side == "l" else -PITCH_HALF_LENGTH
@@ -354,6 +387,7 @@ def summary(game: Game, side: str) -> Dict[str, float]:
 
     by_cycle = {f.cycle: f for f in game.frames}
     kinds = [loss_kind(game, t, by_cycle) for t in lost]
+    passed = passes(game, side, ts)
 
     def called(*names):  # play modes named after the side that infringed
         return sum(1 for _, m in game.modes if m in {n + "_" + side for n in names})
@@ -380,6 +414,11 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         "losses_long": kinds.count("long"),
         "losses_dribble": kinds.count("dribble"),
         "losses_pass": kinds.count("pass"),
+        # Passes (passes()) and how many a teammate got; the forward ones apart.
+        "passes": len(passed),
+        "passes_completed": sum(1 for p in passed if p.completed),
+        "passes_forward": sum(1 for p in passed if p.forward),
+        "passes_forward_completed": sum(1 for p in passed if p.forward and p.completed),
         # Spells of possession, and the share of them that got the ball into their third;
         # where the team stands with the ball and without it (against helios-base our side
         # stood 11 m deeper with the ball in midfield than theirs did).

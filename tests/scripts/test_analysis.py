@@ -168,6 +168,30 @@ class TouchesAndShots(unittest.TestCase):
         self.assertEqual((row["losses"], row["losses_long"], row["losses_dribble"],
                           row["losses_pass"], row["contested_losses"]), (2, 1, 1, 0, 0))
 
+    def test_passes_completed_lost_and_forward(self):
+        # l4 passes forward at 2 (2.0 m/cycle) and l7 takes it at 8; l7 passes square at 9
+        # (1.5 m/cycle, straight across) and r5 cuts it out at 12; at 13 r5 pushes the ball
+        # on (no pass of l's). A soft touch (0.5 m/cycle) by l7 at 10 would be no pass.
+        def frame(c, ball, k4, k7, k5):
+            return show(c, ball, [player("l", 4, -20, 0, kick=k4), player("l", 7, -8, 0, kick=k7),
+                                  player("r", 5, -8, 6, kick=k5)])
+        lines = ["(playmode 1 play_on)",
+                 frame(1, (-19.5, 0, 0, 0), 0, 0, 0),
+                 frame(2, (-17.5, 0, 2.0, 0), 1, 0, 0),
+                 frame(8, (-8.5, 0, 0.2, 0), 1, 1, 0),
+                 frame(9, (-8.5, 1.5, 0, 1.5), 1, 2, 0),
+                 frame(12, (-8.2, 5.5, 0, 0.3), 1, 2, 1),
+                 frame(13, (-7.0, 6.0, 1.0, 0), 1, 2, 2)]
+        with Log(lines) as g:
+            ps = analysis.passes(g, "l")
+            theirs = analysis.passes(g, "r")
+            row = analysis.summary(g, "l")
+        self.assertEqual([(p.kick.unum, p.next.unum, p.completed, p.forward) for p in ps],
+                         [(4, 7, True, True), (7, 5, False, False)])
+        self.assertEqual(theirs, [])  # r5's push at 13 has no next touch
+        self.assertEqual((row["passes"], row["passes_completed"], row["passes_forward"],
+                          row["passes_forward_completed"]), (2, 1, 1, 1))
+
     def test_possessions_and_depth(self):
         with Log(scripted_game()) as g:
             left = analysis.summary(g, "l")
