@@ -232,6 +232,17 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
     const PlayerState turned = pm.turn(ctx.self(), turn_moment);
     const std::vector<double> dirs = dirsFrom(ctx.self());
     const std::vector<double> turned_dirs = dirsFrom(turned);
+    struct Facing {
+        double moment;
+        PlayerState state;
+    };
+    std::vector<Facing> facings;  // (the path's first point is about where the ball is now)
+    for (std::size_t i = 1; i < path.size(); ++i) {
+        const double rel = ((path[i] - ctx.self().pos).th() - ctx.self().body).degree();
+        const double m = std::clamp(rel * (1.0 + pm.inertiaMoment() * ctx.self().vel.r()),
+                                    ctx.sp().minmoment, ctx.sp().maxmoment);
+        facings.push_back({m, pm.turn(ctx.self(), m)});
+    }
     // The ball well inside the reach first (the seen ball is off by a few decimetres: a plan
     // that gets it only at the edge fails half the time), then anywhere within it.
     for (double r : {kSolidShare * reach, reach}) {
@@ -260,6 +271,14 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
                 turned, 1,
                 [&](const PlayerState& s) { return pm.dash(s, ctx.sp().max_dash_power, d); }, r);
             if (k > 0) consider(Plan{d, false, k, turn_moment});
+        }
+        // Turned toward a point of the path, then forward dashes at the full dash rate: facing
+        // the ball the goalie has only side dashes (side_dash_rate) to a shot wide of him.
+        for (const Facing& f : facings) {
+            const int k = firstWithin(
+                f.state, 1,
+                [&](const PlayerState& s) { return pm.dash(s, ctx.sp().max_dash_power, 0.0); }, r);
+            if (k > 0) consider(Plan{0.0, false, k, f.moment});
         }
         if (best) return best;
     }

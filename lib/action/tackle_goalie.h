@@ -85,7 +85,8 @@ struct GoalieMove {
 // reaches him behind his body is not caught (against helios-base 30 of 271 goals passed
 // within 1.4 m of our goalie that way). Without a turn if a dash does it: a turn costs a cycle
 // the shot seldom leaves (the generic intercept turns first, and on a noisy fast ball turns
-// again every cycle); else one turn to face the ball, then the dashes.
+// again every cycle); else one turn, to face the ball or a point of its path (then forward
+// dashes, at the full rate, not side dashes), then the dashes.
 struct GoalieSave {
     struct Plan {
         double dash_dir = 0.0;  // relative to the body, degrees; meaningless when wait

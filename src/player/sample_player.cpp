@@ -868,7 +868,10 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
     GoalieMove move;
     move.tolerance =
         ball.dist_from_self < 25.0 ? 0.5 : 1.0;  // near: every decimetre of angle counts
-    move.max_power = 80.0;
+    // Full power: the cover point moves with every pass across the box, and a goalie who
+    // jogs after it is still on his way when the shot comes (the goalie's stamina is seldom
+    // short: he runs little).
+    move.max_power = game().server_param.max_dash_power;
     move.execute(world(), commands);
 }
 

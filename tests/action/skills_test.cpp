@@ -383,6 +383,41 @@ TEST(Goalie, SavesAShotWithoutTurningWhenSquareToTheBall) {
     EXPECT_FALSE(GoalieSave::plan(ActionContext(sp, type, self, ball), reach));
 }
 
+TEST(Goalie, TurnsToRunAtAShotWideOfHim) {
+    // A goalie at (-49, 0) facing the shooter, a shot from (-35, 0) at 2.7 toward (-52.5, 6):
+    // side dashes (side_dash_rate 0.4) never get him there, nor do dashes after turning to the
+    // ball (he faces it already). Turned toward the ball's path, his forward dashes do, and the
+    // ball then lies in a catch rectangle his body allows.
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    const PlayerModel pm(sp, type);
+    const BallModel bm(sp);
+    const CatchModel cm(sp, type);
+    PlayerState self;
+    self.pos = {-49.0, 0.0};
+    self.body = AngleDeg(0.0);
+    self.stamina = sp.stamina_max;
+    const Vector2D from(-35.0, 0.0);
+    Vector2D v = Vector2D(-52.5, 6.0) - from;
+    v.setLength(2.7);
+    BallState ball{from, v};
+    const double reach = type.reliableCatchLength(sp);
+    const auto p = GoalieSave::plan(ActionContext(sp, type, self, ball), reach);
+    ASSERT_TRUE(p);
+    ASSERT_TRUE(p->turn_moment);
+    EXPECT_GT(*p->turn_moment, 45.0);  // toward the shot's side (+y)
+    EXPECT_NEAR(p->dash_dir, 0.0, 1e-9);
+    PlayerState s = pm.turn(self, *p->turn_moment);
+    ball = bm.step(ball);
+    for (int k = 2; k <= p->cycle; ++k) {
+        s = pm.dash(s, sp.max_dash_power, p->dash_dir);
+        ball = bm.step(ball);
+    }
+    const double dir = cm.dirToward(s.pos, s.body, ball.pos);
+    EXPECT_TRUE(cm.inReliableArea(cm.catchFrame(s.pos, s.body, dir, ball.pos)))
+        << "goalie " << s.pos.x << " " << s.pos.y << " ball " << ball.pos.x << " " << ball.pos.y;
+}
+
 TEST(Goalie, EverySavePlanEndsWithTheBallInACatchRectangle) {
     // Catch directions span body +-90 degrees (min/max_catch_angle): a ball within reach behind
     // his body is no catch. Goalies on and beside the shot's path, every 15 degrees of body:

@@ -105,6 +105,24 @@ void BM_GoalieCoverPoint(benchmark::State& state) {
 }
 BENCHMARK(BM_GoalieCoverPoint)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
+void BM_GoalieSave(benchmark::State& state) {
+    // A shot wide of a goalie facing the shooter (Goalie.TurnsToRunAtAShotWideOfHim): every
+    // dash, after no turn, a turn to the ball and a turn to each point of the path.
+    PlayerState self;
+    self.pos = {-49.0, 0.0};
+    self.body = AngleDeg(0.0);
+    self.stamina = sp().stamina_max;
+    Vector2D v = Vector2D(-52.5, 6.0) - Vector2D(-35.0, 0.0);
+    v.setLength(2.7);
+    const ActionContext ctx(sp(), type(), self, BallState{{-35.0, 0.0}, v});
+    const double reach = type().reliableCatchLength(sp());
+    for (auto _ : state) {
+        const auto p = GoalieSave::plan(ctx, reach);
+        benchmark::DoNotOptimize(p);
+    }
+}
+BENCHMARK(BM_GoalieSave)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();
