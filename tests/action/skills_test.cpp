@@ -383,6 +383,25 @@ TEST(Goalie, SavesAShotWithoutTurningWhenSquareToTheBall) {
     EXPECT_FALSE(GoalieSave::plan(ActionContext(sp, type, self, ball), reach));
 }
 
+// A save plan played out with the physics models: the goalie and the ball at its cycle.
+std::pair<PlayerState, BallState> playOutSave(const ServerParam& sp, const PlayerType& type,
+                                              PlayerState s, BallState b,
+                                              const GoalieSave::Plan& p) {
+    const PlayerModel pm(sp, type);
+    const BallModel bm(sp);
+    for (int k = 1; k <= p.cycle; ++k) {
+        if (k == 1 && p.turn_moment) {
+            s = pm.turn(s, *p.turn_moment);
+        } else if (p.wait) {
+            s = pm.idle(s);
+        } else {
+            s = pm.dash(s, sp.max_dash_power, p.dash_dir);
+        }
+        b = bm.step(b);
+    }
+    return {s, b};
+}
+
 TEST(Goalie, TurnsToRunAtAShotWideOfHim) {
     // A goalie at (-49, 0) facing the shooter, a shot from (-35, 0) at 2.7 toward (-52.5, 6):
     // side dashes (side_dash_rate 0.4) never get him there, nor do dashes after turning to the
@@ -390,9 +409,6 @@ TEST(Goalie, TurnsToRunAtAShotWideOfHim) {
     // ball then lies in a catch rectangle his body allows.
     const ServerParam sp;
     const PlayerType type = PlayerType::makeDefault(sp);
-    const PlayerModel pm(sp, type);
-    const BallModel bm(sp);
-    const CatchModel cm(sp, type);
     PlayerState self;
     self.pos = {-49.0, 0.0};
     self.body = AngleDeg(0.0);
@@ -400,22 +416,18 @@ TEST(Goalie, TurnsToRunAtAShotWideOfHim) {
     const Vector2D from(-35.0, 0.0);
     Vector2D v = Vector2D(-52.5, 6.0) - from;
     v.setLength(2.7);
-    BallState ball{from, v};
-    const double reach = type.reliableCatchLength(sp);
-    const auto p = GoalieSave::plan(ActionContext(sp, type, self, ball), reach);
+    const BallState ball{from, v};
+    const auto p =
+        GoalieSave::plan(ActionContext(sp, type, self, ball), type.reliableCatchLength(sp));
     ASSERT_TRUE(p);
     ASSERT_TRUE(p->turn_moment);
     EXPECT_GT(*p->turn_moment, 45.0);  // toward the shot's side (+y)
     EXPECT_NEAR(p->dash_dir, 0.0, 1e-9);
-    PlayerState s = pm.turn(self, *p->turn_moment);
-    ball = bm.step(ball);
-    for (int k = 2; k <= p->cycle; ++k) {
-        s = pm.dash(s, sp.max_dash_power, p->dash_dir);
-        ball = bm.step(ball);
-    }
-    const double dir = cm.dirToward(s.pos, s.body, ball.pos);
-    EXPECT_TRUE(cm.inReliableArea(cm.catchFrame(s.pos, s.body, dir, ball.pos)))
-        << "goalie " << s.pos.x << " " << s.pos.y << " ball " << ball.pos.x << " " << ball.pos.y;
+    const auto [g, b] = playOutSave(sp, type, self, ball, *p);
+    const CatchModel cm(sp, type);
+    EXPECT_TRUE(
+        cm.inReliableArea(cm.catchFrame(g.pos, g.body, cm.dirToward(g.pos, g.body, b.pos), b.pos)))
+        << "goalie " << g.pos.x << " " << g.pos.y << " ball " << b.pos.x << " " << b.pos.y;
 }
 
 TEST(Goalie, EverySavePlanEndsWithTheBallInACatchRectangle) {
@@ -425,8 +437,6 @@ TEST(Goalie, EverySavePlanEndsWithTheBallInACatchRectangle) {
     // its cycle; some need the turn first.
     const ServerParam sp;
     const PlayerType type = PlayerType::makeDefault(sp);
-    const PlayerModel pm(sp, type);
-    const BallModel bm(sp);
     const CatchModel cm(sp, type);
     const BallState ball{{-36.0, 4.3}, {-2.9, 0.24}};
     const double reach = type.reliableCatchLength(sp);
@@ -441,18 +451,7 @@ TEST(Goalie, EverySavePlanEndsWithTheBallInACatchRectangle) {
                 const auto p = GoalieSave::plan(ActionContext(sp, type, self, ball), reach);
                 if (!p) continue;
                 ++plans;
-                PlayerState s = self;
-                BallState b = ball;
-                for (int k = 1; k <= p->cycle; ++k) {
-                    if (k == 1 && p->turn_moment) {
-                        s = pm.turn(s, *p->turn_moment);
-                    } else if (p->wait) {
-                        s = pm.idle(s);
-                    } else {
-                        s = pm.dash(s, sp.max_dash_power, p->dash_dir);
-                    }
-                    b = bm.step(b);
-                }
+                const auto [s, b] = playOutSave(sp, type, self, ball, *p);
                 const double dir = cm.dirToward(s.pos, s.body, b.pos);
                 if (cm.probability(s.pos, s.body, dir, b.pos) <= 0.0) ++outside;
                 if (p->turn_moment) ++turns;
