@@ -226,9 +226,11 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
     };
     // Turned to face the ball, one cycle spent (the turn's step of the path is not counted:
     // a ball within reach then cannot be caught by this plan anyway).
-    const double want = ((ctx.ball().pos - ctx.self().pos).th() - ctx.self().body).degree();
-    const double turn_moment = std::clamp(want * (1.0 + pm.inertiaMoment() * ctx.self().vel.r()),
-                                          ctx.sp().minmoment, ctx.sp().maxmoment);
+    auto momentToward = [&](const Vector2D& p) {
+        return turnMomentFor(pm, ctx.self(),
+                             ((p - ctx.self().pos).th() - ctx.self().body).degree());
+    };
+    const double turn_moment = momentToward(ctx.ball().pos);
     const PlayerState turned = pm.turn(ctx.self(), turn_moment);
     const std::vector<double> dirs = dirsFrom(ctx.self());
     const std::vector<double> turned_dirs = dirsFrom(turned);
@@ -238,9 +240,7 @@ std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, doubl
     };
     std::vector<Facing> facings;  // (the path's first point is about where the ball is now)
     for (std::size_t i = 1; i < path.size(); ++i) {
-        const double rel = ((path[i] - ctx.self().pos).th() - ctx.self().body).degree();
-        const double m = std::clamp(rel * (1.0 + pm.inertiaMoment() * ctx.self().vel.r()),
-                                    ctx.sp().minmoment, ctx.sp().maxmoment);
+        const double m = momentToward(path[i]);
         facings.push_back({m, pm.turn(ctx.self(), m)});
     }
     // The ball well inside the reach first (the seen ball is off by a few decimetres: a plan
