@@ -290,14 +290,14 @@ class Pass:
 
 
 def passes(game: Game, side: str, touch_list: Optional[List[Touch]] = None,
-           min_speed: float = 1.2) -> List[Pass]:
+           min_speed: float = 1.2, by_cycle: Optional[Dict[int, Frame]] = None) -> List[Pass]:
     """`side`'s passes in open play: kicks that sent the ball off at `min_speed` or more, up
     to the next touch by another player with no restart between (a teammate's: completed; an
     opponent's: lost). A kick the kicker touches again next is no pass (a dribble, or the
-    first kicks of a sequence). Against helios-base our midfield passes forward were lost
-    twice as often as theirs."""
+    first kicks of a sequence); a clear counts as one. Against helios-base 61% of our forward
+    ones were completed, 81% of theirs."""
     ordered = _in_play_order(touches(game) if touch_list is None else touch_list)
-    by_cycle = {f.cycle: f for f in game.frames}
+    by_cycle = by_cycle if by_cycle is not None else {f.cycle: f for f in game.frames}
     sign = 1.0 if side == "l" else -1.0
     out: List[Pass] = []
     for a, b in zip(ordered, ordered[1:]):
@@ -387,7 +387,7 @@ def summary(game: Game, side: str) -> Dict[str, float]:
 
     by_cycle = {f.cycle: f for f in game.frames}
     kinds = [loss_kind(game, t, by_cycle) for t in lost]
-    passed = passes(game, side, ts)
+    passed = passes(game, side, ts, by_cycle=by_cycle)
 
     def called(*names):  # play modes named after the side that infringed
         return sum(1 for _, m in game.modes if m in {n + "_" + side for n in names})

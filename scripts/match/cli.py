@@ -353,8 +353,9 @@ ANALYSIS_COLUMNS = ("goals_for", "goals_against", "shots_for", "shots_against", 
                     "losses_own_third", "opp_wins_own_third", "contested_losses",
                     "losses_tackled", "losses_long", "losses_dribble", "losses_pass",
                     "passes", "passes_completed", "passes_forward",
-                    "passes_forward_completed", "possessions", "poss_to_their_third", "depth_with_ball",
-                    "depth_without_ball", "fouls", "back_passes", "kick_faults", "drop_balls")
+                    "passes_forward_completed", "possessions", "poss_to_their_third",
+                    "depth_with_ball", "depth_without_ball", "fouls", "back_passes",
+                    "kick_faults", "drop_balls")
 
 
 def cmd_analyze(argv: List[str]) -> int:

@@ -169,9 +169,9 @@ class TouchesAndShots(unittest.TestCase):
                           row["losses_pass"], row["contested_losses"]), (2, 1, 1, 0, 0))
 
     def test_passes_completed_lost_and_forward(self):
-        # l4 passes forward at 2 (2.0 m/cycle) and l7 takes it at 8; l7 passes square at 9
-        # (1.5 m/cycle, straight across) and r5 cuts it out at 12; at 13 r5 pushes the ball
-        # on (no pass of l's). A soft touch (0.5 m/cycle) by l7 at 10 would be no pass.
+        # l4 passes forward at 2 (2.0 m/cycle) and l7 takes it at 8 (his stop, touched next by
+        # himself, is no pass); l7 passes square at 9 (1.5 m/cycle, straight across) and r5 cuts
+        # it out at 12; at 13 r5 pushes the ball on (no pass of l's).
         def frame(c, ball, k4, k7, k5):
             return show(c, ball, [player("l", 4, -20, 0, kick=k4), player("l", 7, -8, 0, kick=k7),
                                   player("r", 5, -8, 6, kick=k5)])
