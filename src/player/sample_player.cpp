@@ -232,6 +232,7 @@ bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands, int 
 bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     if (!world().selfKickable() || world().ball().pos_count > 2) return false;
     if (restartLock()) return false;
+    if (game().mode == PlayMode::PlayOn && Strategy::teammateOnBall(world())) return false;
     const bool set_play = game().mode != PlayMode::PlayOn;
     // A kick sequence under way (a pass that needs two or three kicks) is finished as planned:
     // planning again between the kicks would pull the ball toward another target each time.
@@ -370,6 +371,7 @@ void SamplePlayer::decide(CommandBuffer& commands) {
     if (mode != last_mode_) {
         last_mode_ = mode;
         mode_since_ = game().time.cycle;
+        goalie_moved_ = false;
     }
     if (mode == PlayMode::BeforeKickOff || mode == PlayMode::GoalLeft ||
         mode == PlayMode::GoalRight) {
@@ -798,6 +800,7 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
     }
     // Our kick taken and nobody else has played it: not ours to chase (free_kick_fault).
     if (!taker || restartLock()) return false;
+    if (goalie() && goalie_restart && goalieMoveAfterCatch(commands)) return true;
     if (!world().selfKickable()) {
         GoToOptions o;
         o.tolerance = 0.5;
@@ -821,6 +824,26 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
     }
     return playTheBall(commands) || kickTowardGoal(commands) ||
            ClearBall().execute(world(), commands);
+}
+
+bool SamplePlayer::goalieMoveAfterCatch(CommandBuffer& commands) {
+    // The free kick after a catch: the goalie may move with the ball in his hands
+    // (goalie_max_moves times) anywhere the ball stays in the area. One move to the front
+    // corner of the area takes the kick 12-15 m further from our goal and out of the middle,
+    // where the ball was caught among their forwards. Only with the ball in his hands (a
+    // free kick for a foul in our area is no catch: the server ignores the move there).
+    const PlayMode m = game().mode;
+    if (m != PlayMode::FreeKickLeft && m != PlayMode::FreeKickRight) return false;
+    if (goalie_moved_ || game().server_param.goalie_max_moves == 0) return false;
+    if (game().time.cycle - mode_since_ > 2 || !world().selfKickable()) return false;
+    if (world().ball().vel.r() > 0.1) return false;
+    const Vector2D spot = Strategy::goalieRestartSpot(world());
+    goalie_moved_ = true;
+    if (world().self().pos.dist(spot) < 3.0) return false;
+    commands.setBody(command::move(spot.x, spot.y));
+    debugLog().text(DebugLog::kAction, "goalie moves with the ball to " + std::to_string(spot.x) +
+                                           " " + std::to_string(spot.y));
+    return true;
 }
 
 void SamplePlayer::decideGoalie(CommandBuffer& commands) {

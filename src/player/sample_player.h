@@ -45,6 +45,9 @@ class SamplePlayer final : public PlayerAgent {
     bool execute(const chain::Action& action, CommandBuffer& commands, int max_kicks = 3);
 
     void decideGoalie(CommandBuffer& commands);
+    // After a catch: the goalie moves with the ball to goalieRestartSpot() (once a free kick).
+    bool goalieMoveAfterCatch(CommandBuffer& commands);
+    bool goalie_moved_ = false;
     void playPenalty(CommandBuffer& commands);
     void decideFieldPlayer(CommandBuffer& commands);
     bool kickTowardGoal(CommandBuffer& commands);

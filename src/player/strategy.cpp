@@ -112,6 +112,37 @@ Vector2D Strategy::compactDefence(const std::string& role, const Vector2D& home,
     return Vector2D(std::min(home.x, ball.x + kCompactAhead), home.y);
 }
 
+bool Strategy::teammateOnBall(const WorldModel& wm) {
+    const double mine = wm.self().pos.dist(wm.ball().pos);
+    for (const PlayerObject* p : wm.teammates()) {
+        // Not the goalie (outside his area he does not play it; inside it he catches), nor a
+        // teammate frozen by his tackle, nor one not seen this cycle or last.
+        if (p->goalie || p->tackling || p->pos_count > 1 || !wm.kickableBy(*p)) continue;
+        const double d = p->pos.dist(wm.ball().pos);
+        const bool tie_won = p->unum > 0 && p->unum < wm.self().unum;
+        if (d < mine - kOnBallTie || (d <= mine + kOnBallTie && tie_won)) return true;
+    }
+    return false;
+}
+
+Vector2D Strategy::goalieRestartSpot(const WorldModel& wm) {
+    // A corner of the penalty area's front line, inside it by enough that the ball the goalie
+    // holds (a body size in front of him) stays in (outside, it is a catch fault), on the
+    // side their players leave emptier.
+    const double x = -ServerParam::PENALTY_AREA_X - kGoalieSpotInside;
+    double crowd[2] = {0.0, 0.0};
+    for (int s = 0; s < 2; ++s) {
+        const Vector2D spot(x, s == 0 ? -kGoalieSpotY : kGoalieSpotY);
+        for (const PlayerObject* o : wm.opponents()) {
+            if (o->pos_count > 20) continue;
+            crowd[s] += std::max(0.0, kGoalieSpotCrowdRadius - o->pos.dist(spot));
+        }
+    }
+    const double ball_y = wm.ball().known() ? wm.ball().pos.y : 0.0;
+    const bool right = crowd[1] < crowd[0] || (crowd[1] == crowd[0] && ball_y >= 0.0);
+    return Vector2D(x, right ? kGoalieSpotY : -kGoalieSpotY);
+}
+
 const std::string& Strategy::role(int unum) const {
     return set_.find(fs::kNormalOffense)->role(unum);
 }

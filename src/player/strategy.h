@@ -40,6 +40,18 @@ class Strategy {
     // Whose ball: ours if one of us gets there first (the intercept table), with a cycle of
     // doubt going to them.
     static bool ourBall(const WorldModel& wm);
+    // A teammate has the ball within his reach and is nearer it than we are (the lower
+    // number on a tie, within kOnBallTie metres): his to play. Two of us kicking in the same
+    // cycle send the ball where neither meant (the server adds the kicks up); against
+    // helios-base that happened 10-21 times a game, often cycle after cycle by the touchline.
+    static bool teammateOnBall(const WorldModel& wm);
+    static constexpr double kOnBallTie = 0.1;
+    // Where our goalie takes the free kick after a catch (team frame): a front corner of our
+    // penalty area, kGoalieSpotInside inside its line, the one with fewer opponents near it.
+    static Vector2D goalieRestartSpot(const WorldModel& wm);
+    static constexpr double kGoalieSpotInside = 2.0;
+    static constexpr double kGoalieSpotY = 13.0;
+    static constexpr double kGoalieSpotCrowdRadius = 20.0;
 
   private:
     FormationSet set_;

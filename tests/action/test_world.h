@@ -83,6 +83,7 @@ inline WorldModel makeWorld(const Scene& s) {
         FullStatePlayer p;
         p.side = Side::Left;
         p.unum = unum++;
+        p.goalie = o.goalie;
         p.x = o.pos.x;
         p.y = o.pos.y;
         p.vx = o.vel.x;

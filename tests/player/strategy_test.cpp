@@ -45,5 +45,49 @@ TEST(Situation, OurFreeKickInOurAreaTakesTheGoalieCatchFormation) {
     EXPECT_EQ(strategy.situationName(test::makeWorld(s)), formation_situation::kFreeKickOpp);
 }
 
+TEST(GoalieRestart, TheSpotIsAFrontCornerOfTheAreaOnTheEmptierSide) {
+    // The goalie caught the ball in the middle of his goal; three of theirs wait at the
+    // corner of the area on the y < 0 side, one on the other.
+    test::Scene s;
+    s.goalie = true;
+    s.mode = PlayMode::FreeKickLeft;
+    s.self_pos = {-50.0, -1.0};
+    s.ball = {-49.6, -1.0};
+    for (const Vector2D p : {Vector2D(-30.0, -14.0), Vector2D(-33.0, -8.0), Vector2D(-28.0, -18.0),
+                             Vector2D(-25.0, 16.0)}) {
+        s.opponents.push_back({p, {}, 0.0});
+    }
+    const Vector2D spot = Strategy::goalieRestartSpot(test::makeWorld(s));
+    EXPECT_DOUBLE_EQ(spot.x, -ServerParam::PENALTY_AREA_X - Strategy::kGoalieSpotInside);
+    EXPECT_DOUBLE_EQ(spot.y, Strategy::kGoalieSpotY);
+    // Inside the area by more than the ball the goalie holds a body size in front of him,
+    // whichever way he faces (outside, it would be a catch fault).
+    EXPECT_TRUE(ServerParam::inOurPenaltyArea(spot.x, spot.y, -1.0));
+    // The crowd on the other side: the other corner.
+    for (auto& o : s.opponents) o.pos.y = -o.pos.y;
+    EXPECT_DOUBLE_EQ(Strategy::goalieRestartSpot(test::makeWorld(s)).y, -Strategy::kGoalieSpotY);
+    // Nobody of theirs near either: the side of the ball.
+    s.opponents.clear();
+    EXPECT_DOUBLE_EQ(Strategy::goalieRestartSpot(test::makeWorld(s)).y, -Strategy::kGoalieSpotY);
+}
+
+TEST(TeammateOnBall, TheNearerKeepsItTheLowerNumberOnATieAndNeverTheGoalie) {
+    // Self (number 5) 0.5 m from the ball; teammate 6 beside it, nearer or not.
+    test::Scene s;
+    s.self_pos = {0.0, 0.0};
+    s.ball = {0.5, 0.0};
+    s.teammates.push_back({{0.8, 0.0}, {}, 0.0});  // 0.3 m from the ball
+    EXPECT_TRUE(Strategy::teammateOnBall(test::makeWorld(s))) << "he is nearer: his ball";
+    s.teammates[0].pos = {1.0, 0.0};  // 0.5 m: a tie, and 5 < 6
+    EXPECT_FALSE(Strategy::teammateOnBall(test::makeWorld(s)));
+    s.teammates[0].pos = {1.5, 0.0};  // 1.0 m: still within his reach, but further
+    EXPECT_FALSE(Strategy::teammateOnBall(test::makeWorld(s)));
+    s.teammates[0].pos = {2.5, 0.0};  // out of his reach
+    EXPECT_FALSE(Strategy::teammateOnBall(test::makeWorld(s)));
+    // The goalie nearer is no reason to leave it: he catches, or does not play it at all.
+    s.teammates[0] = {{0.8, 0.0}, {}, 0.0, true};
+    EXPECT_FALSE(Strategy::teammateOnBall(test::makeWorld(s)));
+}
+
 }  // namespace
 }  // namespace ss2d
