@@ -828,9 +828,9 @@ bool SamplePlayer::takeSetPlay(CommandBuffer& commands) {
 
 bool SamplePlayer::goalieMoveAfterCatch(CommandBuffer& commands) {
     // The free kick after a catch: the goalie may move with the ball in his hands
-    // (goalie_max_moves times) anywhere the ball stays in the area. One move to the front
-    // corner of the area takes the kick 12-15 m further from our goal and out of the middle,
-    // where the ball was caught among their forwards. Only with the ball in his hands (a
+    // (goalie_max_moves times) anywhere the ball stays in the area. One move to a front
+    // corner of the area takes the kick about 12 m upfield and out of the middle, where the
+    // ball was caught among their forwards. Only with the ball in his hands (a
     // free kick for a foul in our area is no catch: the server ignores the move there).
     const PlayMode m = game().mode;
     if (m != PlayMode::FreeKickLeft && m != PlayMode::FreeKickRight) return false;

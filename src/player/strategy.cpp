@@ -130,17 +130,18 @@ Vector2D Strategy::goalieRestartSpot(const WorldModel& wm) {
     // holds (a body size in front of him) stays in (outside, it is a catch fault), on the
     // side their players leave emptier.
     const double x = -ServerParam::PENALTY_AREA_X - kGoalieSpotInside;
-    double crowd[2] = {0.0, 0.0};
-    for (int s = 0; s < 2; ++s) {
-        const Vector2D spot(x, s == 0 ? -kGoalieSpotY : kGoalieSpotY);
+    // How crowded a spot is: each opponent within the radius counts by how far inside it.
+    auto crowd = [&](const Vector2D& spot) {
+        double c = 0.0;
         for (const PlayerObject* o : wm.opponents()) {
-            if (o->pos_count > 20) continue;
-            crowd[s] += std::max(0.0, kGoalieSpotCrowdRadius - o->pos.dist(spot));
+            if (o->pos_count <= 20) c += std::max(0.0, kGoalieSpotCrowdRadius - o->pos.dist(spot));
         }
-    }
+        return c;
+    };
+    const double low = crowd({x, -kGoalieSpotY}), high = crowd({x, kGoalieSpotY});
     const double ball_y = wm.ball().known() ? wm.ball().pos.y : 0.0;
-    const bool right = crowd[1] < crowd[0] || (crowd[1] == crowd[0] && ball_y >= 0.0);
-    return Vector2D(x, right ? kGoalieSpotY : -kGoalieSpotY);
+    const bool positive_y = high < low || (high == low && ball_y >= 0.0);
+    return Vector2D(x, positive_y ? kGoalieSpotY : -kGoalieSpotY);
 }
 
 const std::string& Strategy::role(int unum) const {
