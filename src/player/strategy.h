@@ -43,7 +43,7 @@ class Strategy {
     // A teammate has the ball within his reach and is nearer it than we are (the lower
     // number on a tie, within kOnBallTie metres): his to play. Two of us kicking in the same
     // cycle send the ball where neither meant (the server adds the kicks up); against
-    // helios-base that happened 10-21 times a game, often cycle after cycle by the touchline.
+    // helios-base that happened 10-25 times a game, often cycle after cycle by the touchline.
     static bool teammateOnBall(const WorldModel& wm);
     static constexpr double kOnBallTie = 0.1;
     // Where our goalie takes the free kick after a catch (team frame): a front corner of our
