@@ -208,6 +208,31 @@ def calibration(game: Game, side: str, judgments: Sequence[Tuple[int, int, int]]
     return out
 
 
+def carry_speed(game: Game, side: str, touch_list: Optional[List[Touch]] = None) -> float:
+    """How fast `side` carries the ball: over every run of two or more touches by one player
+    in a row (in play order, no restart between), the ball's way from the first touch to the
+    last, in metres per cycle of those runs. A player who dribbles on covers most of a
+    player's speed; one who holds, turns and holds again, little."""
+    ordered = _in_play_order(touches(game) if touch_list is None else touch_list)
+    dist = 0.0
+    cycles = 0
+    run: List[Touch] = []
+
+    def flush():
+        nonlocal dist, cycles
+        if len(run) >= 2 and run[0].side == side and not _restart_between(game, run[0], run[-1]):
+            dist += math.hypot(run[-1].x - run[0].x, run[-1].y - run[0].y)
+            cycles += run[-1].cycle - run[0].cycle
+
+    for t in ordered:
+        if run and (t.side, t.unum) != (run[-1].side, run[-1].unum):
+            flush()
+            run = []
+        run.append(t)
+    flush()
+    return dist / cycles if cycles else 0.0
+
+
 def team_depth(game: Game, side: str, touch_list: Optional[List[Touch]] = None
                ) -> Tuple[float, float]:
     """Mean x (toward the opponent goal) of `side`'s field players in play_on, while its
@@ -383,6 +408,8 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     goals = {s: sum(1 for _, m in game.modes if m == "goal_" + s) for s in "lr"}
     lost = turnovers(game, side, ts)
     spells = possessions(game, side, ts)
+    own_spells = [r for r in spells if sign * r[0].x < -THIRD_X]
+    mid_spells = [r for r in spells if abs(r[0].x) <= THIRD_X]
     depth_with, depth_without = team_depth(game, side, ts)
 
     by_cycle = {f.cycle: f for f in game.frames}
@@ -425,6 +452,15 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         "possessions": len(spells),
         "poss_to_their_third": (sum(1 for r in spells if any(sign * t.x > THIRD_X for t in r))
                                 / max(1, len(spells))),
+        # By where they started: from our third, the share that got out of it; from
+        # midfield, the share that got into their third. Against helios-base ours were 24%
+        # and 3% (10 games), helios-base's against itself 60% and 39% (4 games).
+        "poss_own_out": (sum(1 for r in own_spells if any(sign * t.x >= -THIRD_X for t in r))
+                         / max(1, len(own_spells))),
+        "poss_mid_to_their_third": (
+            sum(1 for r in mid_spells if any(sign * t.x > THIRD_X for t in r))
+            / max(1, len(mid_spells))),
+        "carry_speed": carry_speed(game, side, ts),
         "depth_with_ball": depth_with,
         "depth_without_ball": depth_without,
         # Infringements by `side`; drop balls (a set play not taken in time) by either.

@@ -354,6 +354,7 @@ ANALYSIS_COLUMNS = ("goals_for", "goals_against", "shots_for", "shots_against", 
                     "losses_tackled", "losses_long", "losses_dribble", "losses_pass",
                     "passes", "passes_completed", "passes_forward",
                     "passes_forward_completed", "possessions", "poss_to_their_third",
+                    "poss_own_out", "poss_mid_to_their_third", "carry_speed",
                     "depth_with_ball", "depth_without_ball", "fouls", "back_passes",
                     "kick_faults", "drop_balls")
 

@@ -192,6 +192,33 @@ class TouchesAndShots(unittest.TestCase):
         self.assertEqual((row["passes"], row["passes_completed"], row["passes_forward"],
                           row["passes_forward_completed"]), (2, 1, 1, 1))
 
+    def test_possessions_by_where_they_start_and_carry_speed(self):
+        # l5 twice at (-40, 0) and (-36, 0), l7 at (-10, 0): out of l's third. r2 at (-5, 0).
+        # l8 twice at (0, 0) and (3, 0), l9 at (20, 0): from midfield into r's third. r3. l4 at
+        # (-30, 0), r2; l7 at (-5, 0), r3: neither got anywhere. Each touch is where the ball
+        # was in the frame before it.
+        order = ["l5", "l7", "l8", "l9", "l4", "r2", "r3"]
+        touched = [(2, "l5", -40), (6, "l5", -36), (10, "l7", -10), (14, "r2", -5),
+                   (18, "l8", 0), (20, "l8", 3), (24, "l9", 20), (28, "r3", 25),
+                   (32, "l4", -30), (36, "r2", -28), (40, "l7", -5), (44, "r3", -3)]
+        counts = {k: 0 for k in order}
+        lines = ["(playmode 1 play_on)"]
+        for cycle, who, x in touched:
+            lines.append(show(cycle - 1, (x, 0, 0, 0),
+                              [player(k[0], int(k[1:]), x, 0, kick=counts[k]) for k in order]))
+            counts[who] += 1
+            lines.append(show(cycle, (x + 1, 0, 0, 0),
+                              [player(k[0], int(k[1:]), x, 0, kick=counts[k]) for k in order]))
+        with Log(lines) as g:
+            row = analysis.summary(g, "l")
+            carry = analysis.carry_speed(g, "l")
+        self.assertEqual(row["possessions"], 4)
+        self.assertAlmostEqual(row["poss_own_out"], 1 / 2)
+        self.assertAlmostEqual(row["poss_mid_to_their_third"], 1 / 2)
+        # l5's run: 4 m in 4 cycles; l8's: 3 m in 2; the single touches are no runs.
+        self.assertAlmostEqual(carry, 7 / 6)
+        self.assertAlmostEqual(row["carry_speed"], carry)
+
     def test_possessions_and_depth(self):
         with Log(scripted_game()) as g:
             left = analysis.summary(g, "l")
