@@ -216,20 +216,12 @@ def carry_speed(game: Game, side: str, touch_list: Optional[List[Touch]] = None)
     ordered = _in_play_order(touches(game) if touch_list is None else touch_list)
     dist = 0.0
     cycles = 0
-    run: List[Touch] = []
-
-    def flush():
-        nonlocal dist, cycles
-        if len(run) >= 2 and run[0].side == side and not _restart_between(game, run[0], run[-1]):
-            dist += math.hypot(run[-1].x - run[0].x, run[-1].y - run[0].y)
-            cycles += run[-1].cycle - run[0].cycle
-
-    for t in ordered:
-        if run and (t.side, t.unum) != (run[-1].side, run[-1].unum):
-            flush()
-            run = []
-        run.append(t)
-    flush()
+    for (team, _), group in itertools.groupby(ordered, key=lambda t: (t.side, t.unum)):
+        run = list(group)
+        if team != side or len(run) < 2 or _restart_between(game, run[0], run[-1]):
+            continue
+        dist += math.hypot(run[-1].x - run[0].x, run[-1].y - run[0].y)
+        cycles += run[-1].cycle - run[0].cycle
     return dist / cycles if cycles else 0.0
 
 
@@ -410,6 +402,11 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     spells = possessions(game, side, ts)
     own_spells = [r for r in spells if sign * r[0].x < -THIRD_X]
     mid_spells = [r for r in spells if abs(r[0].x) <= THIRD_X]
+
+    def reaching(spell_list, beyond):
+        """The share of the spells with a touch whose x, toward their goal, passes `beyond`."""
+        return (sum(1 for r in spell_list if any(beyond(sign * t.x) for t in r))
+                / max(1, len(spell_list)))
     depth_with, depth_without = team_depth(game, side, ts)
 
     by_cycle = {f.cycle: f for f in game.frames}
@@ -450,16 +447,12 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         # where the team stands with the ball and without it (against helios-base our side
         # stood 11 m deeper with the ball in midfield than theirs did).
         "possessions": len(spells),
-        "poss_to_their_third": (sum(1 for r in spells if any(sign * t.x > THIRD_X for t in r))
-                                / max(1, len(spells))),
+        "poss_to_their_third": reaching(spells, lambda x: x > THIRD_X),
         # By where they started: from our third, the share that got out of it; from
         # midfield, the share that got into their third. Against helios-base ours were 24%
         # and 3% (10 games), helios-base's against itself 60% and 39% (4 games).
-        "poss_own_out": (sum(1 for r in own_spells if any(sign * t.x >= -THIRD_X for t in r))
-                         / max(1, len(own_spells))),
-        "poss_mid_to_their_third": (
-            sum(1 for r in mid_spells if any(sign * t.x > THIRD_X for t in r))
-            / max(1, len(mid_spells))),
+        "poss_own_out": reaching(own_spells, lambda x: x >= -THIRD_X),
+        "poss_mid_to_their_third": reaching(mid_spells, lambda x: x > THIRD_X),
         "carry_speed": carry_speed(game, side, ts),
         "depth_with_ball": depth_with,
         "depth_without_ball": depth_without,
