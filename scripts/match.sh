@@ -13,6 +13,9 @@
 #   scripts/match.sh calibrate RCG LOGDIR [--team NAME]
 #                                      how often the players' "whose ball" estimates came
 #                                      true, from their debug logs (--debug, world level)
+#   scripts/match.sh plans RCG LOGDIR [--team NAME]
+#                                      the planner's decisions (debug logs, action-chain
+#                                      level) against the game: who got each pass, how late
 #
 # Each game runs a server in synch + auto mode and both teams, each process in its own
 # session; sides alternate (odd games: we are left). A game whose team does not connect

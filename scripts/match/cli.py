@@ -15,7 +15,7 @@ import time
 import uuid
 from typing import List, Optional
 
-from . import analysis, report
+from . import analysis, plans, report
 from .game import DEFAULT_TEAM_ARGS, GameSpec, play_game
 from .procs import sweep, udp_ports_free
 
@@ -427,6 +427,27 @@ def cmd_calibrate(argv: List[str]) -> int:
     return 0
 
 
+def cmd_plans(argv: List[str]) -> int:
+    """The planner's decisions (players' debug logs) against what the game log shows."""
+    p = argparse.ArgumentParser(prog="match.sh plans")
+    p.add_argument("rcg", help="the game log (.rcg[.gz])")
+    p.add_argument("logdir", help="the players' debug logs of that game (TEAM-UNUM.log, "
+                                  "written with --debug)")
+    p.add_argument("--team", default="ss2d", help="whose logs (default ss2d)")
+    a = p.parse_args(argv)
+    try:
+        game = analysis.read_game(a.rcg)
+        side = analysis.side_of_team(game, a.team)
+        found = plans.plans(game, side, plans.team_logs(a.logdir, a.team))
+    except analysis.LogError as e:
+        _die(str(e))
+    if not found:
+        _die("no chain decisions in the logs of %s (the action-chain debug level is needed)"
+             % a.logdir)
+    print("\n".join(plans.report(found)))
+    return 0
+
+
 def cmd_snapshot(argv: List[str]) -> int:
     """The field at chosen cycles of a game log, as a PNG."""
     p = argparse.ArgumentParser(prog="match.sh snapshot")
@@ -450,6 +471,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         return cmd_snapshot(argv[1:])
     if argv and argv[0] == "calibrate":
         return cmd_calibrate(argv[1:])
+    if argv and argv[0] == "plans":
+        return cmd_plans(argv[1:])
     if argv and argv[0] == "game":
         return cmd_game(argv[1:])
     if argv and argv[0] == "report":

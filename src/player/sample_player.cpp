@@ -278,7 +278,11 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
                         "chain " + chain::kindName(first.kind) + " to " + std::to_string(first.to) +
                             " value " + std::to_string(result.value) + " nodes " +
                             std::to_string(result.nodes) + " work " + std::to_string(result.work) +
-                            " ms " + std::to_string(result.elapsed_ms));
+                            " ms " + std::to_string(result.elapsed_ms) + " cycles " +
+                            std::to_string(first.duration) + " speed " +
+                            std::to_string(first.first_speed) + " margin " +
+                            std::to_string(first.safety_margin) + " depth " +
+                            std::to_string(result.path.size()));
         debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
                         first.target.x, first.target.y, "red");
         // From our own third a risky pass or dribble is a gift: only a clearly safe one (2

@@ -1,0 +1,145 @@
+"""What the planner promised against what the game did: each chain-action decision in the
+players' debug logs (`--debug`, the action-chain level) joined with the game log.
+
+`scripts/match.sh plans GAME.rcg LOGDIR [--team NAME]` prints, by the first action's kind,
+how often the holder kicked as planned and who touched the ball next (the planned receiver,
+another teammate, an opponent), and for passes how that depended on the planned cycles and on
+the number of kicks, and how late the receptions came against the plan.
+
+A decision is a debug-log line "CYCLE,0 LEVEL M chain KIND to RECEIVER ... [cycles D ...]":
+D is the planned number of cycles from the decision to the receiver's control of the ball
+(the frame that shows his first touch is decision + D when all goes to plan).
+"""
+
+import collections
+import glob
+import os
+import re
+from dataclasses import dataclass
+from typing import Dict, List, Optional
+
+from . import analysis
+from .logs import LogError
+
+_CHAIN = re.compile(r"^(\d+),\d+ \d+ M chain (\w+) to (\d+)(?:.* cycles (\d+))?")
+PASS_KINDS = ("pass", "lead_pass", "through_pass")
+# A pass decided again this soon after the last one by the same player is the same pass.
+SAME_PASS_CYCLES = 6
+KICK_WINDOW = 4  # the first kick of a decision comes within this many cycles
+HORIZON = 60  # no touch by anyone else within this many cycles: "none"
+
+
+@dataclass
+class Plan:
+    cycle: int
+    unum: int  # the holder who decided
+    kind: str
+    receiver: int
+    cycles: Optional[int]  # planned cycles to the receiver's control, when logged
+    kicks: int  # the holder's consecutive kicks that carried it out (0: none)
+    outcome: str  # receiver, mate, opp, restart, none, not_kicked
+    next_cycle: Optional[int]  # frame of the next touch by someone else
+
+
+def read_decisions(path: str) -> List[tuple]:
+    """(cycle, kind, receiver, planned cycles or None) of every chain line in a debug log."""
+    out = []
+    try:
+        with open(path, errors="replace") as f:
+            for line in f:
+                m = _CHAIN.match(line)
+                if m:
+                    out.append((int(m.group(1)), m.group(2), int(m.group(3)),
+                                int(m.group(4)) if m.group(4) else None))
+    except OSError as e:
+        raise LogError("cannot read %s: %s" % (path, e))
+    return out
+
+
+def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
+    """The decisions of `side`'s players (`logs`: unum -> debug log path) made in play_on,
+    each with what became of it."""
+    touch_list = analysis._in_play_order(analysis.touches(game))
+    by_cycle = {f.cycle: f for f in game.frames}
+    restarts = [c for c, m in game.modes if m != "play_on"]
+    out: List[Plan] = []
+    for unum, path in sorted(logs.items()):
+        last_pass = None
+        for cycle, kind, receiver, planned in read_decisions(path):
+            frame = by_cycle.get(cycle)
+            if frame is None or frame.mode != "play_on":
+                continue
+            if kind in PASS_KINDS:
+                if last_pass is not None and cycle - last_pass < SAME_PASS_CYCLES:
+                    continue
+                last_pass = cycle
+            mine = [t for t in touch_list if t.side == side and t.unum == unum and
+                    cycle < t.cycle <= cycle + KICK_WINDOW]
+            if not mine:
+                out.append(Plan(cycle, unum, kind, receiver, planned, 0, "not_kicked", None))
+                continue
+            last = mine[0].cycle
+            for t in mine[1:]:
+                if t.cycle == last + 1:
+                    last = t.cycle
+            kicks = sum(1 for t in mine if t.cycle <= last)
+            nxt = next((t for t in touch_list if last < t.cycle <= last + HORIZON and
+                        not (t.side == side and t.unum == unum)), None)
+            restart = next((c for c in restarts if last < c and (nxt is None or c <= nxt.cycle)),
+                           None)
+            if restart is not None:
+                outcome, at = "restart", None
+            elif nxt is None:
+                outcome, at = "none", None
+            elif nxt.side != side:
+                outcome, at = "opp", nxt.cycle
+            else:
+                outcome, at = ("receiver" if nxt.unum == receiver else "mate"), nxt.cycle
+            out.append(Plan(cycle, unum, kind, receiver, planned, kicks, outcome, at))
+    return out
+
+
+def team_logs(logdir: str, team: str) -> Dict[int, str]:
+    """unum -> TEAM-UNUM.log in `logdir` (the players' debug logs)."""
+    logs = {}
+    for path in glob.glob(os.path.join(logdir, "%s-*.log" % glob.escape(team))):
+        m = re.search(r"-(\d+)\.log$", path)
+        if m and 1 <= int(m.group(1)) <= 11:
+            logs[int(m.group(1))] = path
+    if not logs:
+        raise LogError("no debug logs %s-N.log in %s" % (team, logdir))
+    return logs
+
+
+def lateness(ps: List[Plan]) -> List[int]:
+    """For passes the planned receiver took: cycles later (+) or sooner (-) than planned."""
+    return sorted(p.next_cycle - p.cycle - p.cycles for p in ps
+                  if p.kind in PASS_KINDS and p.outcome == "receiver" and p.cycles is not None)
+
+
+def report(ps: List[Plan]) -> List[str]:
+    lines = []
+    outcomes = ("receiver", "mate", "opp", "restart", "none", "not_kicked")
+
+    def table(title, key, rows):
+        groups = collections.defaultdict(collections.Counter)
+        for p in rows:
+            groups[key(p)][p.outcome] += 1
+        lines.append(title)
+        for k in sorted(groups, key=str):
+            n = sum(groups[k].values())
+            lines.append("  %-14s n %5d  " % (k, n) + "  ".join(
+                "%s %.2f" % (o, groups[k][o] / n) for o in outcomes if groups[k][o]))
+
+    table("by kind (next touch by someone else):", lambda p: p.kind, ps)
+    passes = [p for p in ps if p.kind in PASS_KINDS]
+    if passes:
+        table("passes by planned cycles:", lambda p: "?" if p.cycles is None else
+              "<=5" if p.cycles <= 5 else "6-10" if p.cycles <= 10 else ">10", passes)
+        table("passes by kicks:", lambda p: p.kicks, passes)
+        late = lateness(passes)
+        if late:
+            lines.append("receptions against the plan (cycles late): median %d, quartiles %d "
+                         "and %d, over %d" % (late[len(late) // 2], late[len(late) // 4],
+                                              late[3 * len(late) // 4], len(late)))
+    return lines

@@ -1,0 +1,91 @@
+"""The planner's decisions joined with the game (scripts/match/plans.py), on a hand-written
+game log and debug logs whose outcomes are known."""
+
+import os
+import tempfile
+import unittest
+
+from match import plans
+from match.logs import LogError
+from test_analysis import Log, player, show
+
+
+def frames(kicks_at):
+    """Frames 1..24 in play_on but 20; `kicks_at`: (frame, 'l7') -> that player's kick count
+    goes up by one there."""
+    counts = {"l7": 0, "l9": 0, "r5": 0}
+    lines = ["(playmode 1 play_on)"]
+    for c in range(1, 25):
+        if c == 20:
+            lines.append("(playmode 20 free_kick_r)")
+        if c == 21:
+            lines.append("(playmode 21 play_on)")
+        for who in counts:
+            if (c, who) in kicks_at:
+                counts[who] += 1
+        lines.append(show(c, (0, 0, 0, 0), [player("l", 7, 0, 0, kick=counts["l7"]),
+                                            player("l", 9, 10, 0, kick=counts["l9"]),
+                                            player("r", 5, 5, 5, kick=counts["r5"])]))
+    return lines
+
+
+class PlansTest(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def logs(self, texts):
+        out = {}
+        for unum, lines in texts.items():
+            path = os.path.join(self.dir.name, "ss2d-%d.log" % unum)
+            with open(path, "w") as f:
+                f.write("\n".join(lines) + "\n")
+            out[unum] = path
+        return out
+
+    def test_each_decision_gets_its_kicks_and_the_next_touch(self):
+        # l7 plans a lead pass to 9 at 1 (5 cycles): kicks, l9 touches at 6, on time. l9 plans
+        # a pass to 7 at 10 (4 cycles) and kicks twice (11, 12); r5 cuts it out at 15; his
+        # same plan again at 12 is that pass. l7 plans a dribble at 16 and never kicks; a hold
+        # at 19 is out of play_on by the time (20 is a free kick).
+        kicks = {(2, "l7"), (6, "l9"), (11, "l9"), (12, "l9"), (15, "r5")}
+        logs = self.logs({
+            7: ["1,0 1048576 M chain lead_pass to 9 value 3.0 nodes 9 work 9 ms 0.1 cycles 5 "
+                "speed 2.0 margin 995 depth 2",
+                "1,0 1048576 l 0 0 10 0 red",
+                "16,0 1048576 M chain dribble to 7 value 1.0 nodes 9 work 9 ms 0.1 cycles 4 "
+                "speed 0.8 margin 3 depth 1",
+                "20,0 1048576 M chain hold to 7 value 1.0 nodes 1 work 1 ms 0.1"],
+            9: ["10,0 1048576 M chain pass to 7 value 2.0 nodes 9 work 9 ms 0.1 cycles 4 "
+                "speed 2.0 margin 995 depth 1",
+                "12,0 1048576 M chain pass to 7 value 2.0 nodes 9 work 9 ms 0.1 cycles 3 "
+                "speed 2.0 margin 995 depth 1",
+                "13,0 4 M icpt self 0"]})
+        with Log(frames(kicks)) as g:
+            found = plans.plans(g, "l", logs)
+        got = [(p.unum, p.cycle, p.kind, p.kicks, p.outcome, p.next_cycle) for p in found]
+        self.assertEqual(got, [(7, 1, "lead_pass", 1, "receiver", 6),
+                               (7, 16, "dribble", 0, "not_kicked", None),
+                               (9, 10, "pass", 2, "opp", 15)])
+        self.assertEqual(plans.lateness(found), [0])
+        text = "\n".join(plans.report(found))
+        self.assertIn("lead_pass      n     1  receiver 1.00", text)
+        self.assertIn("median 0", text)
+
+    def test_a_restart_before_the_next_touch_ends_the_plan_there(self):
+        kicks = {(18, "l7"), (22, "l9")}
+        logs = self.logs({7: ["17,0 1048576 M chain clear to 0 value 0.0 nodes 1 work 1 ms 0.1 "
+                              "cycles 20 speed 2.7 margin 0 depth 1"]})
+        with Log(frames(kicks)) as g:
+            found = plans.plans(g, "l", logs)
+        self.assertEqual([(p.kind, p.outcome) for p in found], [("clear", "restart")])
+
+    def test_no_debug_logs_is_a_clear_error(self):
+        with self.assertRaises(LogError):
+            plans.team_logs(self.dir.name, "ss2d")
+
+
+if __name__ == "__main__":
+    unittest.main()
