@@ -395,14 +395,19 @@ def cmd_analyze(argv: List[str]) -> int:
     return 0
 
 
-def cmd_calibrate(argv: List[str]) -> int:
-    """How often the players' "whose ball" estimate came true, by zone and lead."""
-    p = argparse.ArgumentParser(prog="match.sh calibrate")
+def _game_and_logs_args(prog: str, level: str, argv: List[str]) -> argparse.Namespace:
+    """rcg, logdir and --team: a game log and the players' debug logs of that game."""
+    p = argparse.ArgumentParser(prog=prog)
     p.add_argument("rcg", help="the game log (.rcg[.gz])")
     p.add_argument("logdir", help="the players' debug logs of that game (TEAM-UNUM.log, "
-                                  "written with --debug and the world level, 4)")
+                                  "written with --debug and the %s level)" % level)
     p.add_argument("--team", default="ss2d", help="whose logs (default ss2d)")
-    a = p.parse_args(argv)
+    return p.parse_args(argv)
+
+
+def cmd_calibrate(argv: List[str]) -> int:
+    """How often the players' "whose ball" estimate came true, by zone and lead."""
+    a = _game_and_logs_args("match.sh calibrate", "world (4)", argv)
     try:
         game = analysis.read_game(a.rcg)
         side = analysis.side_of_team(game, a.team)
@@ -429,12 +434,7 @@ def cmd_calibrate(argv: List[str]) -> int:
 
 def cmd_plans(argv: List[str]) -> int:
     """The planner's decisions (players' debug logs) against what the game log shows."""
-    p = argparse.ArgumentParser(prog="match.sh plans")
-    p.add_argument("rcg", help="the game log (.rcg[.gz])")
-    p.add_argument("logdir", help="the players' debug logs of that game (TEAM-UNUM.log, "
-                                  "written with --debug)")
-    p.add_argument("--team", default="ss2d", help="whose logs (default ss2d)")
-    a = p.parse_args(argv)
+    a = _game_and_logs_args("match.sh plans", "action-chain (1 << 20)", argv)
     try:
         game = analysis.read_game(a.rcg)
         side = analysis.side_of_team(game, a.team)
