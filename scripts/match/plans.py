@@ -11,6 +11,7 @@ D is the planned number of cycles from the decision to the receiver's control of
 (the frame that shows his first touch is decision + D when all goes to plan).
 """
 
+import bisect
 import collections
 import glob
 import os
@@ -60,7 +61,14 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
     """The decisions of `side`'s players (`logs`: unum -> debug log path) made in play_on,
     each with what became of it."""
     touch_list = analysis._in_play_order(analysis.touches(game))
+    touch_cycles = [t.cycle for t in touch_list]
     by_cycle = {f.cycle: f for f in game.frames}
+
+    def after(cycle, until):
+        """The touches in frames cycle+1 .. until, in play order."""
+        return touch_list[bisect.bisect_right(touch_cycles, cycle):
+                          bisect.bisect_right(touch_cycles, until)]
+
     restarts = [c for c, m in game.modes if m != "play_on"]
     out: List[Plan] = []
     for unum, path in sorted(logs.items()):
@@ -73,8 +81,8 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
                 if last_pass is not None and cycle - last_pass < SAME_PASS_CYCLES:
                     continue
                 last_pass = cycle
-            mine = [t for t in touch_list if t.side == side and t.unum == unum and
-                    cycle < t.cycle <= cycle + KICK_WINDOW]
+            mine = [t for t in after(cycle, cycle + KICK_WINDOW)
+                    if t.side == side and t.unum == unum]
             if not mine:
                 out.append(Plan(cycle, unum, kind, receiver, planned, 0, "not_kicked", None))
                 continue
@@ -83,8 +91,8 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
                 if t.cycle == last + 1:
                     last = t.cycle
             kicks = sum(1 for t in mine if t.cycle <= last)
-            nxt = next((t for t in touch_list if last < t.cycle <= last + HORIZON and
-                        not (t.side == side and t.unum == unum)), None)
+            nxt = next((t for t in after(last, last + HORIZON)
+                        if not (t.side == side and t.unum == unum)), None)
             restart = next((c for c in restarts if last < c and (nxt is None or c <= nxt.cycle)),
                            None)
             if restart is not None:
