@@ -68,6 +68,70 @@ TEST(PassGenerator, AnOpponentOnTheLineBlocksTheDirectPass) {
     }
 }
 
+TEST(PassGenerator, APassFasterThanOneKickLeavesACycleLater) {
+    Fixture f;
+    auto direct = [&](double one_kick, double opp_y) -> std::optional<Candidate> {
+        State s = f.holding(0.0, 0.0);
+        s.ours.push_back(f.mate(9, 15.0, 0.0));
+        if (opp_y > 0.0) s.theirs.push_back(f.opp(4, 7.5, opp_y));
+        s.kick_speed_known = true;
+        s.one_kick_speed.fill(one_kick);
+        for (const auto& c : run<PassGenerator>(s, f.ctx)) {
+            if (c.action.kind == Kind::Pass && c.action.to == 9) return c;
+        }
+        return std::nullopt;
+    };
+    const auto one = direct(3.0, 0.0);
+    const auto two = direct(1.0, 0.0);
+    ASSERT_TRUE(one && two);
+    EXPECT_EQ(two->action.first_speed, one->action.first_speed);
+    EXPECT_EQ(two->action.duration, one->action.duration + 1);
+    EXPECT_EQ(two->result.time, one->result.time + 1);
+    // The cycle lost lets a man beside the lane get to it: a pass from one kick is safe with
+    // him nearer the line than one that needs two.
+    auto nearestSafe = [&](double one_kick) {
+        for (double y = 0.5; y < 15.0; y += 0.25) {
+            if (direct(one_kick, y)) return y;
+        }
+        return 15.0;
+    };
+    EXPECT_LT(nearestSafe(3.0), nearestSafe(1.0));
+}
+
+TEST(PassGenerator, TheReceiverIsThereBeforeTheBall) {
+    Fixture f;
+    State s = f.holding(0.0, 0.0);
+    s.ours.push_back(f.mate(9, 15.0, 5.0));
+    int lead = 0;
+    for (const auto& c : run<PassGenerator>(s, f.ctx)) {
+        const Player& r = *s.teammate(c.action.to);
+        // duration counts the receiver's control: the ball is at the target a cycle before.
+        const int ball = c.action.duration - 1;
+        const int slack = c.action.kind == Kind::Pass ? 1 : 2;
+        EXPECT_GE(ball, f.ctx.receiverCycles(r, c.action.target) + slack)
+            << kindName(c.action.kind) << " to " << c.action.target.x << " " << c.action.target.y;
+        lead += c.action.kind == Kind::LeadPass ? 1 : 0;
+    }
+    EXPECT_GT(lead, 0);
+}
+
+TEST(DribbleGenerator, ThreeMetresAnyWaySixOnlyStraightOn) {
+    Fixture f;
+    State s = f.holding(0.0, 0.0);
+    s.ours[0].body = 0.0;  // facing the opponent goal
+    int six = 0;
+    for (const auto& c : run<DribbleGenerator>(s, f.ctx)) {
+        const double len = s.ball.dist(c.action.target);
+        const double dir = (c.action.target - s.ball).th().degree();
+        EXPECT_LE(len, 6.0 + 1e-9);
+        if (len > 4.0) {
+            ++six;
+            EXPECT_LE(std::fabs(dir), 12.0) << "a 6 m dribble that turns first";
+        }
+    }
+    EXPECT_EQ(six, 1);
+}
+
 TEST(PassGenerator, NoLongPassDownALaneNobodyHasLookedAtLately) {
     // Against helios-base our kicks toward a man unseen for 6+ cycles were lost half the time:
     // a lane (+-15 degrees) not looked at for 6 cycles on average may hold a man we do not know.

@@ -47,7 +47,9 @@ ChainSearch::Result ChainSearch::search(const State& root, const Context& ctx) c
         for (const auto& g : generators_) g->generate(node.state, ctx, candidates);
         for (Candidate& c : candidates) {
             Node child{std::move(c.result), node.path, 0.0};
-            child.state.one_kick = false;  // the limit is the root's ball position's
+            // The one-kick limits are the root's ball position's.
+            child.state.one_kick = false;
+            child.state.kick_speed_known = false;
             child.path.push_back(c.action);
             child.value = evaluator_.evaluate(child.state, child.path, ctx);
             ++best.nodes;

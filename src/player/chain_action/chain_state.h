@@ -38,6 +38,9 @@ struct State {
     // only, and one kick from where the ball lies reaches at most one_kick_speed[i] toward the
     // absolute direction i * 10 degrees (-180 + i * 10). Later states have no such limit.
     bool one_kick = false;
+    // Set at the root: one_kick_speed holds what one kick gives from there, pressed or not; a
+    // pass faster than that takes a second kick, and leaves a cycle later.
+    bool kick_speed_known = false;
     std::array<double, 36> one_kick_speed{};
     double oneKickSpeedToward(const Vector2D& to) const {
         const double deg = (to - ball).th().degree();

@@ -12,9 +12,15 @@ namespace ss2d::chain {
 namespace {
 
 constexpr int kNever = 1000;
-constexpr double kMaxKickSpeed = 2.7;       // one strong kick, a little under ball_speed_max
-constexpr double kMaxArrivalSpeed = 1.8;    // faster than this is hard to control
-constexpr double kDribbleSpeed = 0.8;       // m per cycle with the ball, kick and dashes
+constexpr double kMaxKickSpeed = 2.7;     // one strong kick, a little under ball_speed_max
+constexpr double kMaxArrivalSpeed = 1.8;  // faster than this is hard to control
+constexpr double kDribbleSpeed = 0.8;     // m per cycle with the ball, kick and dashes
+// The ball reaches a lead or through pass's target this many cycles after the receiver could
+// (a direct pass's: kDirectPassSlack). On time to the cycle, a receiver a cycle late sees the
+// ball go past at 1.7 m/cycle and chases it from behind: in a game against helios-base his
+// own estimate right after the kick was often 20-40 cycles against the 6-11 planned.
+constexpr int kLeadPassSlack = 2;
+constexpr int kDirectPassSlack = 1;
 constexpr double kOwnAreaPassMargin = 3.0;  // no pass is received this close to our area
 constexpr double kShotRange = 30.0;         // metres from the goal centre
 constexpr int kShotReaction = 1;            // cycles before anyone reacts to a shot
@@ -114,7 +120,7 @@ int Context::receiverCycles(const Player& p, const Vector2D& target) const {
 }
 
 int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D& to,
-                           double first_speed, int steps) const {
+                           double first_speed, int steps, int delay) const {
     const Vector2D dir = (to - from).r() > 1e-9 ? (to - from) / (to - from).r() : Vector2D(1, 0);
     const double len = from.dist(to);
     int first = kNever;
@@ -123,9 +129,9 @@ int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D&
         const Vector2D rel = o.pos - from;
         const double along = std::clamp(rel.innerProduct(dir), 0.0, len);
         const double off = (from + dir * along).dist(o.pos);
-        if (off > steps * 1.05 + 3.0) continue;
-        first =
-            pathReach(o, from, dir, len, first_speed, steps, first, 0, std::min(o.pos_count, 3));
+        if (off > (steps + delay) * 1.05 + 3.0) continue;
+        first = pathReach(o, from, dir, len, first_speed, steps, first, -delay,
+                          std::min(o.pos_count, 3));
     }
     return first;
 }
@@ -170,13 +176,17 @@ void PassGenerator::generate(const State& s, const Context& ctx,
             // The fastest pass first: no sooner than the kick allows or the receiver arrives.
             const int fastest = ball.cyclesToTravel(kMaxKickSpeed, dist);
             if (fastest == BallModel::kNever) continue;
-            const int first_n = std::max({receiver, fastest, 1});
+            const int slack = pt.kind == Kind::Pass ? kDirectPassSlack : kLeadPassSlack;
+            const int first_n = std::max({receiver + slack, fastest, 1});
             for (int n = first_n; n <= first_n + 6; ++n) {
                 const auto v0 = ball.firstSpeedFor(dist, n);
                 if (!v0 || *v0 > kMaxKickSpeed) continue;
                 if (s.one_kick && *v0 > 0.95 * s.oneKickSpeedToward(pt.pos)) continue;
                 if (*v0 * ball.decayPow(n) > kMaxArrivalSpeed) continue;
-                int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n);
+                // Faster than one kick gives: a first kick readies the ball, a cycle lost.
+                const int delay =
+                    s.kick_speed_known && *v0 > 0.95 * s.oneKickSpeedToward(pt.pos) ? 1 : 0;
+                int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n, delay);
                 if (s.time == 0 && s.view_known && dist > kBlindLaneMinPass &&
                     s.dir_unseen.meanAround((pt.pos - s.ball).th().degree(), 15.0) >=
                         kBlindLaneCycles) {
@@ -186,16 +196,16 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 }
                 if (opp <= n) break;  // slower passes only get worse
                 Candidate c;
-                c.action = {pt.kind, s.holder, r.unum, pt.pos, *v0, n + 1, opp - n};
+                c.action = {pt.kind, s.holder, r.unum, pt.pos, *v0, n + 1 + delay, opp - n};
                 c.result = s;
                 c.result.ball = pt.pos;
                 c.result.holder = r.unum;
-                c.result.time = s.time + n + 1;
+                c.result.time = s.time + n + 1 + delay;
                 c.result.offside_x = std::max(s.offside_x, pt.pos.x);
                 for (Player& p : c.result.ours) {
                     if (p.unum == r.unum) p.pos = pt.pos;
                 }
-                c.result.theirs = advanceOpponents(s.theirs, pt.pos, n + 1);
+                c.result.theirs = advanceOpponents(s.theirs, pt.pos, n + 1 + delay);
                 out.push_back(std::move(c));
                 break;
             }
@@ -211,7 +221,11 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
         // Facing away the dribble turns first (the skill keeps the ball meanwhile).
         const int turn =
             me->body && std::fabs((AngleDeg(ang) - AngleDeg(*me->body)).degree()) > 12.0 ? 1 : 0;
-        for (double len : {3.0, 6.0, 10.0}) {
+        // 3 m, or 6 m straight on. A longer dribble, or one that turns first, is planned
+        // again between its kicks and seldom happens: against helios-base 1 in 30 of the 10 m
+        // ones got to the target, and a quarter of them lost the ball.
+        for (double len : {3.0, 6.0}) {
+            if (len > 4.0 && turn) continue;
             const Vector2D target = s.ball + Vector2D::polar2vector(len, AngleDeg(ang));
             if (!inField(target, 1.5)) continue;
             const int n = turn + static_cast<int>(std::ceil(len / kDribbleSpeed));

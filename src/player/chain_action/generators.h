@@ -32,8 +32,10 @@ class Context {
     // The first cycle at which some opponent can reach the ball travelling from `from` with
     // `first_speed` toward `to` (checked at every cycle up to `steps`), or a large number.
     // Each is credited his staleness, up to 3 cycles (uncertainty of his position).
+    // A ball that leaves `delay` cycles from now (a kick to prepare it first) gives everyone
+    // that many cycles more.
     int opponentReach(const State& s, const Vector2D& from, const Vector2D& to, double first_speed,
-                      int steps) const;
+                      int steps, int delay = 0) const;
     // For one opponent `o`: the first cycle k (1..steps, below `limit`) at which he, reacting
     // `reaction` cycles late and credited `credit` cycles, reaches the ball travelling from
     // `from` along the unit vector `dir` for at most `len` metres; else `limit`.
@@ -72,14 +74,16 @@ class Generator {
 // Passes to each teammate: direct (to his feet), lead (ahead of him, toward goal), through (into
 // space behind the defence). The ball's first speed makes it arrive slow enough to control; a
 // pass is kept only if every opponent arrives later than the receiver on every cycle of the
-// ball's path. None goes to our goalie or ends in or near our penalty area.
+// ball's path, and the receiver is there a cycle or two before the ball. None goes to our
+// goalie or ends in or near our penalty area.
 class PassGenerator final : public Generator {
   public:
     const char* name() const override { return "pass"; }
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
 
-// Short dribbles: the holder pushes the ball ahead and runs after it, in several directions.
+// Short dribbles: the holder pushes the ball ahead and runs after it, in several directions
+// (3 m, or 6 m when he already faces that way).
 class DribbleGenerator final : public Generator {
   public:
     const char* name() const override { return "dribble"; }

@@ -33,9 +33,11 @@ State rootState(const WorldModel& wm, int max_pos_count) {
     s.ball = wm.ball().pos;
     s.holder = wm.self().unum;
     s.offside_x = wm.offsideLineX();
-    // Pressed (the execution then allows a single kick): what one kick can do from here.
+    // Pressed, the execution allows a single kick; else a faster pass takes more. Either way
+    // the planner needs what one kick can do from here.
     s.one_kick = oneKickPressed(wm);
-    if (s.one_kick) {
+    if (wm.selfKickable()) {
+        s.kick_speed_known = true;
         const KickModel km(g.server_param, *typeOf(wm.self().type));
         const double rate = km.kickRate(wm.self().pos, AngleDeg(wm.self().body), wm.ball().pos);
         for (int i = 0; i < 36; ++i) {
