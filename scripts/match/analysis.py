@@ -182,6 +182,17 @@ def read_judgments(path: str) -> List[Tuple[int, int, int]]:
     return out
 
 
+def debug_logs(logdir: str, team: str) -> Dict[int, str]:
+    """unum -> path of each of the team's players' debug logs (TEAM-UNUM.log, written with
+    --debug) found in `logdir`."""
+    logs = {}
+    for unum in range(1, 12):
+        path = os.path.join(logdir, "%s-%d.log" % (team, unum))
+        if os.path.isfile(path):
+            logs[unum] = path
+    return logs
+
+
 def calibration(game: Game, side: str, judgments: Sequence[Tuple[int, int, int]],
                 max_lead: int = 9) -> Dict[Tuple[str, int], List[int]]:
     """How the players' "whose ball" estimates turned out. For each judgment in play_on with

@@ -412,10 +412,8 @@ def cmd_calibrate(argv: List[str]) -> int:
         game = analysis.read_game(a.rcg)
         side = analysis.side_of_team(game, a.team)
         judgments = []
-        for unum in range(1, 12):
-            path = os.path.join(a.logdir, "%s-%d.log" % (a.team, unum))
-            if os.path.isfile(path):
-                judgments += analysis.read_judgments(path)
+        for path in analysis.debug_logs(a.logdir, a.team).values():
+            judgments += analysis.read_judgments(path)
     except analysis.LogError as e:
         _die(str(e))
     if not judgments:

@@ -13,8 +13,6 @@ D is the planned number of cycles from the decision to the receiver's control of
 
 import bisect
 import collections
-import glob
-import os
 import re
 from dataclasses import dataclass
 from typing import Dict, List, Optional
@@ -93,9 +91,9 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
             kicks = sum(1 for t in mine if t.cycle <= last)
             nxt = next((t for t in after(last, last + HORIZON)
                         if not (t.side == side and t.unum == unum)), None)
-            restart = next((c for c in restarts if last < c and (nxt is None or c <= nxt.cycle)),
-                           None)
-            if restart is not None:
+            # The first change of play mode after the last kick, if it comes before nxt.
+            i = bisect.bisect_right(restarts, last)
+            if i < len(restarts) and (nxt is None or restarts[i] <= nxt.cycle):
                 outcome, at = "restart", None
             elif nxt is None:
                 outcome, at = "none", None
@@ -108,12 +106,8 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
 
 
 def team_logs(logdir: str, team: str) -> Dict[int, str]:
-    """unum -> TEAM-UNUM.log in `logdir` (the players' debug logs)."""
-    logs = {}
-    for path in glob.glob(os.path.join(logdir, "%s-*.log" % glob.escape(team))):
-        m = re.search(r"-(\d+)\.log$", path)
-        if m and 1 <= int(m.group(1)) <= 11:
-            logs[int(m.group(1))] = path
+    """unum -> TEAM-UNUM.log in `logdir` (the players' debug logs); none is an error."""
+    logs = analysis.debug_logs(logdir, team)
     if not logs:
         raise LogError("no debug logs %s-N.log in %s" % (team, logdir))
     return logs

@@ -14,6 +14,7 @@ namespace {
 constexpr int kNever = 1000;
 constexpr double kMaxKickSpeed = 2.7;     // one strong kick, a little under ball_speed_max
 constexpr double kMaxArrivalSpeed = 1.8;  // faster than this is hard to control
+constexpr double kOneKickShare = 0.95;    // of one kick's best speed, what a plan counts on
 constexpr double kDribbleSpeed = 0.8;     // m per cycle with the ball, kick and dashes
 // The ball reaches a lead or through pass's target this many cycles after the receiver could
 // (a direct pass's: kDirectPassSlack). On time to the cycle, a receiver a cycle late sees the
@@ -181,11 +182,13 @@ void PassGenerator::generate(const State& s, const Context& ctx,
             for (int n = first_n; n <= first_n + 6; ++n) {
                 const auto v0 = ball.firstSpeedFor(dist, n);
                 if (!v0 || *v0 > kMaxKickSpeed) continue;
-                if (s.one_kick && *v0 > 0.95 * s.oneKickSpeedToward(pt.pos)) continue;
+                // Faster than one kick gives: pressed, out of the question; else a first kick
+                // readies the ball, a cycle lost.
+                const bool two_kicks = (s.one_kick || s.kick_speed_known) &&
+                                       *v0 > kOneKickShare * s.oneKickSpeedToward(pt.pos);
+                if (s.one_kick && two_kicks) continue;
                 if (*v0 * ball.decayPow(n) > kMaxArrivalSpeed) continue;
-                // Faster than one kick gives: a first kick readies the ball, a cycle lost.
-                const int delay =
-                    s.kick_speed_known && *v0 > 0.95 * s.oneKickSpeedToward(pt.pos) ? 1 : 0;
+                const int delay = two_kicks ? 1 : 0;
                 int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n, delay);
                 if (s.time == 0 && s.view_known && dist > kBlindLaneMinPass &&
                     s.dir_unseen.meanAround((pt.pos - s.ball).th().degree(), 15.0) >=
@@ -275,7 +278,7 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
         const double dist = s.ball.dist(target);
         // Pressed, the shot is what one kick gives.
         const double speed =
-            s.one_kick ? std::min(kMaxKickSpeed + 0.3, 0.95 * s.oneKickSpeedToward(target))
+            s.one_kick ? std::min(kMaxKickSpeed + 0.3, kOneKickShare * s.oneKickSpeedToward(target))
                        : kMaxKickSpeed + 0.3;
         const int n = ball.cyclesToTravel(speed, dist);
         if (n == BallModel::kNever) continue;
