@@ -622,9 +622,7 @@ Vector2D SamplePlayer::unmarkedPosition(const Vector2D& home) {
     }
     const int holder = unumOf(*mate);
     if (holder <= 0 || holder == game().unum) return home;
-    chain::State s = chain::rootState(world());
-    s.holder = holder;
-    s.ball = mate->point;
+    const chain::State s = chain::teammateRootState(world(), holder, mate->point);
     const chain::Context ctx(game().server_param);
     UnmarkOptions o;
     o.previous = last_unmark_;

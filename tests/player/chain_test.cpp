@@ -98,6 +98,26 @@ TEST(PassGenerator, APassFasterThanOneKickLeavesACycleLater) {
     EXPECT_LT(nearestSafe(3.0), nearestSafe(1.0));
 }
 
+TEST(Context, AnOpponentNotSeenLatelyIsCreditedOneCycleOfStaleness) {
+    // Seen five cycles ago he is planned against as if a cycle nearer, no more: with three
+    // cycles of credit every plan near a player not seen this cycle looked lost.
+    Fixture f;
+    State s = f.holding(0.0, 0.0);
+    auto reach = [&](int pos_count) {
+        s.theirs = {f.opp(4, 6.0, 5.0)};
+        s.theirs[0].pos_count = pos_count;
+        return f.ctx.opponentReach(s, s.ball, {15.0, 0.0}, 1.8, 12);
+    };
+    const int fresh = reach(0);
+    ASSERT_LT(fresh, 12);  // he does reach the ball's path
+    EXPECT_LT(reach(1), fresh);
+    EXPECT_EQ(reach(5), reach(1));
+    // Three cycles of credit would have him there sooner still.
+    const Vector2D dir = (Vector2D(15.0, 0.0) - s.ball).normalized();
+    const double len = s.ball.dist({15.0, 0.0});
+    EXPECT_LT(f.ctx.pathReach(s.theirs[0], s.ball, dir, len, 1.8, 12, 1000, 0, 3), reach(5));
+}
+
 TEST(PassGenerator, TheReceiverIsThereBeforeTheBall) {
     Fixture f;
     State s = f.holding(0.0, 0.0);
@@ -386,6 +406,37 @@ TEST(RootState, APlayerOfUnknownTeamNearTheBallIsPlannedAgainst) {
     ASSERT_NE(s.theirs[0].type, nullptr);
     EXPECT_TRUE(oneKickPressed(wm)) << "1.5 m from the ball: one kick only";
     EXPECT_TRUE(s.one_kick);
+}
+
+TEST(RootState, ATeammateOnTheBallPlansWithoutOurKickLimits) {
+    // Self 10 m from the ball, which a teammate holds with an opponent 2 m off: self's own
+    // kick speeds there are 0, and the lanes we looked at are ours, not his.
+    test::Scene sc;
+    sc.self_pos = {-10.0, 0.0};
+    sc.ball = {0.5, 0.0};
+    sc.teammates.push_back({{0.0, 0.0}, {}, 0.0});   // number 6
+    sc.teammates.push_back({{15.0, 5.0}, {}, 0.0});  // number 7
+    sc.opponents.push_back({{-1.5, 0.0}, {}, 0.0});  // at his back
+    sc.opponents.push_back({{30.0, -10.0}, {}, 180.0});
+    sc.opponents.push_back({{50.0, 0.0}, {}, 180.0, true});
+    const WorldModel wm = test::makeWorld(sc);
+    ASSERT_TRUE(rootState(wm).one_kick);
+    const State s = teammateRootState(wm, 6, {0.5, 0.0});
+    EXPECT_EQ(s.holder, 6);
+    EXPECT_FALSE(s.one_kick);
+    EXPECT_FALSE(s.kick_speed_known);
+    EXPECT_FALSE(s.view_known);
+    // So he has a pass to the free man, which with self's limits he had not.
+    int to7 = 0;
+    std::vector<Candidate> out;
+    PassGenerator().generate(s, Context(wm.game().server_param), out);
+    for (const auto& c : out) to7 += c.action.to == 7 ? 1 : 0;
+    EXPECT_GT(to7, 0);
+    State with_ours = s;
+    with_ours.one_kick = true;
+    out.clear();
+    PassGenerator().generate(with_ours, Context(wm.game().server_param), out);
+    for (const auto& c : out) EXPECT_NE(c.action.to, 7);
 }
 
 }  // namespace

@@ -14,6 +14,12 @@
 
 namespace ss2d::chain {
 
+// Cycles of staleness credited to an opponent: seen `pos_count` cycles ago, he is planned
+// against as if up to this many cycles nearer. At 3 (for passes, dribbles and the ORE term)
+// every plan near a player not seen this cycle looked lost: against helios-base, 4.2 goals
+// against a game with 1 over 30 games on three seeds, 5.0 with 3 (0 looked worse).
+constexpr int kStaleCredit = 1;
+
 // A player as the chain-action planner sees him: where he is (or will be) and how fast he can
 // get elsewhere. Everything in our team's frame (we attack +x).
 struct Player {

@@ -25,7 +25,6 @@ constexpr int kDirectPassSlack = 1;
 constexpr double kOwnAreaPassMargin = 3.0;  // no pass is received this close to our area
 constexpr double kShotRange = 30.0;         // metres from the goal centre
 constexpr int kShotReaction = 1;            // cycles before anyone reacts to a shot
-constexpr int kShotStaleCredit = 1;         // staleness credited to opponents on a shot
 // A pass lane (+-15 degrees) from the holder not looked at for this many cycles on average
 // (capped at 10 a direction): no pass longer than kBlindLaneMaxPass, and a shorter one (beyond
 // kBlindLaneMinPass) is planned with kBlindLanePenalty cycles less margin.
@@ -132,7 +131,7 @@ int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D&
         const double off = (from + dir * along).dist(o.pos);
         if (off > (steps + delay) * 1.05 + 3.0) continue;
         first = pathReach(o, from, dir, len, first_speed, steps, first, -delay,
-                          std::min(o.pos_count, 3));
+                          std::min(o.pos_count, kStaleCredit));
     }
     return first;
 }
@@ -240,7 +239,7 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
                 const double along = std::min(len, kDribbleSpeed * std::max(0, k - turn) + 1.0);
                 const Vector2D b = s.ball + Vector2D::polar2vector(along, AngleDeg(ang));
                 for (const Player& o : s.theirs) {
-                    const int reach = ctx.reachCycles(o, b) - std::min(o.pos_count, 3);
+                    const int reach = ctx.reachCycles(o, b) - std::min(o.pos_count, kStaleCredit);
                     if (reach <= k) {
                         safe = false;
                         break;
@@ -283,14 +282,12 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
         const int n = ball.cyclesToTravel(speed, dist);
         if (n == BallModel::kNever) continue;
         // Not opponentReach()'s pass rule: they see a shot a cycle after the kick at the
-        // earliest, and a goalie's place is known well (he follows the ball, and is looked at),
-        // so only a cycle of staleness is credited. With the pass rule no shot was found beyond
-        // 14 m, nor any against a goalie seen three cycles ago.
+        // earliest (kShotReaction). Without that cycle no shot was found beyond 14 m.
         int opp = kNever;
         const Vector2D dir = (target - s.ball) / dist;
         for (const Player& o : s.theirs) {
             opp = ctx.pathReach(o, s.ball, dir, dist, speed, n, opp, kShotReaction,
-                                std::min(o.pos_count, kShotStaleCredit));
+                                std::min(o.pos_count, kStaleCredit));
         }
         if (opp <= n) continue;
         Candidate c;

@@ -71,4 +71,14 @@ State rootState(const WorldModel& wm, int max_pos_count) {
     return s;
 }
 
+State teammateRootState(const WorldModel& wm, int holder, const Vector2D& ball) {
+    State s = rootState(wm);
+    s.holder = holder;
+    s.ball = ball;
+    s.one_kick = false;
+    s.kick_speed_known = false;
+    s.view_known = false;
+    return s;
+}
+
 }  // namespace ss2d::chain

@@ -23,4 +23,10 @@ constexpr int kUnknownMaxCount = 3;
 // opponents the model has seen recently, and the unknown players near the ball as opponents.
 State rootState(const WorldModel& wm, int max_pos_count = 10);
 
+// The same picture with a teammate `holder` on the ball at `ball` (what he may do, for the
+// unmark search). The root's kick limits and looked-at lanes are self's, so they are left out:
+// self's kick speeds away from the ball are 0, and with them every pass of a pressed holder
+// was out.
+State teammateRootState(const WorldModel& wm, int holder, const Vector2D& ball);
+
 }  // namespace ss2d::chain
