@@ -74,7 +74,7 @@ void InterceptTable::compute(const ServerParam& sp, const Vector2D& ball_pos,
             dash_tables_.emplace_back(who.type, who.type->dashDistanceTable(sp));
             dash = &dash_tables_.back().second;
         }
-        const int credit = std::min(who.pos_count, 3);
+        const int credit = std::min(who.pos_count, kStaleCredit);
         for (int k = 0; k <= kHorizon; ++k) {
             const Vector2D& b = path_[static_cast<std::size_t>(k)];
             if (std::fabs(b.x) > ServerParam::PITCH_HALF_LENGTH + 3.0 ||

@@ -86,6 +86,24 @@ TEST(InterceptTable, AStillBallStraightAheadTakesTheDashTable) {
     EXPECT_EQ(t.results()[0].cycle, type.cyclesToCover(10.0 - 1.085, sp));
 }
 
+TEST(InterceptTable, AStalePlayerIsCreditedOneCycle) {
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    Interceptor fresh;
+    fresh.pos = {0.0, 0.0};
+    fresh.body = 0.0;
+    fresh.type = &type;
+    fresh.control_radius = type.kickableArea(sp);
+    Interceptor stale = fresh;
+    stale.id = 1;
+    stale.pos_count = 6;
+    InterceptTable t;
+    t.compute(sp, {10.0, 0.0}, {0.0, 0.0}, {fresh, stale});
+    ASSERT_EQ(t.results().size(), 2u);
+    // Seen six cycles ago he may be a cycle nearer, no more.
+    EXPECT_EQ(t.results()[1].cycle, t.results()[0].cycle - 1);
+}
+
 TEST(InterceptTable, FacingAwayCostsTurnsAndAnOncomingBallComesSooner) {
     const ServerParam sp;
     const PlayerType type = PlayerType::makeDefault(sp);
