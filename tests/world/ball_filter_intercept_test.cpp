@@ -70,15 +70,21 @@ TEST(BallFilter, ARestartTwoStepsAfterTheLastSightSpreadsTheMoveOverBoth) {
     EXPECT_GT(f.velStdDev(), 0.2);
 }
 
+// A default-type player at the origin, facing `body`, seen this cycle.
+Interceptor atOrigin(const ServerParam& sp, const PlayerType& type, double body) {
+    Interceptor who;
+    who.pos = {0.0, 0.0};
+    who.body = body;
+    who.type = &type;
+    who.control_radius = type.kickableArea(sp);
+    return who;
+}
+
 TEST(InterceptTable, AStillBallStraightAheadTakesTheDashTable) {
     const ServerParam sp;
     const PlayerType type = PlayerType::makeDefault(sp);
-    Interceptor me;
+    Interceptor me = atOrigin(sp, type, 0.0);
     me.id = -1;
-    me.pos = {0.0, 0.0};
-    me.body = 0.0;
-    me.type = &type;
-    me.control_radius = type.kickableArea(sp);
     InterceptTable t;
     t.compute(sp, {10.0, 0.0}, {0.0, 0.0}, {me});
     ASSERT_EQ(t.results().size(), 1u);
@@ -89,11 +95,7 @@ TEST(InterceptTable, AStillBallStraightAheadTakesTheDashTable) {
 TEST(InterceptTable, AStalePlayerIsCreditedOneCycle) {
     const ServerParam sp;
     const PlayerType type = PlayerType::makeDefault(sp);
-    Interceptor fresh;
-    fresh.pos = {0.0, 0.0};
-    fresh.body = 0.0;
-    fresh.type = &type;
-    fresh.control_radius = type.kickableArea(sp);
+    const Interceptor fresh = atOrigin(sp, type, 0.0);
     Interceptor stale = fresh;
     stale.id = 1;
     stale.pos_count = 6;
@@ -107,11 +109,7 @@ TEST(InterceptTable, AStalePlayerIsCreditedOneCycle) {
 TEST(InterceptTable, FacingAwayCostsTurnsAndAnOncomingBallComesSooner) {
     const ServerParam sp;
     const PlayerType type = PlayerType::makeDefault(sp);
-    Interceptor me;
-    me.pos = {0.0, 0.0};
-    me.body = 180.0;
-    me.type = &type;
-    me.control_radius = type.kickableArea(sp);
+    Interceptor me = atOrigin(sp, type, 180.0);
     InterceptTable t;
     t.compute(sp, {10.0, 0.0}, {0.0, 0.0}, {me});
     const int facing_away = t.results()[0].cycle;
