@@ -37,8 +37,8 @@ class InterceptTable {
     static constexpr int kHorizon = 60;
     // At 3, a player not seen for a few cycles was taken for 3 cycles nearer the ball than he
     // may be: balls were left to teammates and conceded to opponents who were not there.
-    // Against helios-base, 1 gave 3.9 goals against a game over 20 games (3: 4.2), with the
-    // ball in our third 0.36 of play (0.40).
+    // Against helios-base, 1 gave 3.9 goals against a game over 30 games on three seeds (3:
+    // 4.3), with the ball in our third 0.36 of play (0.39).
     static constexpr int kStaleCredit = 1;
 
     void compute(const ServerParam& sp, const Vector2D& ball_pos, const Vector2D& ball_vel,

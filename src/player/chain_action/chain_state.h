@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -30,6 +31,8 @@ struct Player {
     int pos_count = 0;           // staleness of the position, cycles
     std::optional<double> body;  // body direction (degrees), when recently seen
     Vector2D vel{0.0, 0.0};
+    // Cycles he may be nearer than planned, for having been seen pos_count cycles ago.
+    int staleCredit() const { return std::min(pos_count, kStaleCredit); }
 };
 
 // A predicted state: who holds the ball where, after how many cycles, and where everyone is.

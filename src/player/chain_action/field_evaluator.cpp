@@ -7,8 +7,7 @@ namespace ss2d::chain {
 double FieldEvaluator::offensiveRisk(const State& s, const Context& ctx) const {
     int fastest = 1000;
     for (const Player& o : s.theirs) {
-        fastest =
-            std::min(fastest, ctx.reachCycles(o, s.ball) - std::min(o.pos_count, kStaleCredit));
+        fastest = std::min(fastest, ctx.reachCycles(o, s.ball) - o.staleCredit());
     }
     fastest = std::max(fastest, 0);
     return fastest < static_cast<int>(w_.ore.size()) ? w_.ore[static_cast<std::size_t>(fastest)]

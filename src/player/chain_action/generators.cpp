@@ -130,8 +130,7 @@ int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D&
         const double along = std::clamp(rel.innerProduct(dir), 0.0, len);
         const double off = (from + dir * along).dist(o.pos);
         if (off > (steps + delay) * 1.05 + 3.0) continue;
-        first = pathReach(o, from, dir, len, first_speed, steps, first, -delay,
-                          std::min(o.pos_count, kStaleCredit));
+        first = pathReach(o, from, dir, len, first_speed, steps, first, -delay, o.staleCredit());
     }
     return first;
 }
@@ -239,7 +238,7 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
                 const double along = std::min(len, kDribbleSpeed * std::max(0, k - turn) + 1.0);
                 const Vector2D b = s.ball + Vector2D::polar2vector(along, AngleDeg(ang));
                 for (const Player& o : s.theirs) {
-                    const int reach = ctx.reachCycles(o, b) - std::min(o.pos_count, kStaleCredit);
+                    const int reach = ctx.reachCycles(o, b) - o.staleCredit();
                     if (reach <= k) {
                         safe = false;
                         break;
@@ -286,8 +285,8 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
         int opp = kNever;
         const Vector2D dir = (target - s.ball) / dist;
         for (const Player& o : s.theirs) {
-            opp = ctx.pathReach(o, s.ball, dir, dist, speed, n, opp, kShotReaction,
-                                std::min(o.pos_count, kStaleCredit));
+            opp =
+                ctx.pathReach(o, s.ball, dir, dist, speed, n, opp, kShotReaction, o.staleCredit());
         }
         if (opp <= n) continue;
         Candidate c;
