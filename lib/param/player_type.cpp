@@ -58,6 +58,9 @@ constexpr double kDistEps = 1e-9;
 DashDistanceTable::DashDistanceTable(std::vector<double> cumulative, double cruise_speed)
     : dist_(std::move(cumulative)), cruise_(std::max(0.0, cruise_speed)) {
     if (dist_.empty()) dist_.push_back(0.0);
+    // Distance covered *within* n cycles: odd parameters could make a table dip, and the
+    // running maximum keeps the lookups below (binary search, covers()) exact.
+    for (std::size_t i = 1; i < dist_.size(); ++i) dist_[i] = std::max(dist_[i], dist_[i - 1]);
 }
 
 double DashDistanceTable::distanceAfter(int cycles) const {
@@ -67,16 +70,20 @@ double DashDistanceTable::distanceAfter(int cycles) const {
     return dist_.back() + cruise_ * (cycles - n);
 }
 
+bool DashDistanceTable::covers(double dist, int cycles) const {
+    if (std::isnan(dist) || cycles < 0) return false;
+    if (dist <= 0.0) return true;
+    if (dist_.empty()) return false;
+    return distanceAfter(cycles) >= dist - kDistEps;
+}
+
 int DashDistanceTable::cyclesToCover(double dist) const {
     if (std::isnan(dist)) return kNever;
     if (dist <= 0.0) return 0;
     if (dist_.empty()) return kNever;
     const double target = dist - kDistEps;
-    // Linear scan: tables are short and this stays correct even if odd
-    // parameters make the table non-monotonic.
-    for (std::size_t i = 0; i < dist_.size(); ++i) {
-        if (dist_[i] >= target) return static_cast<int>(i);
-    }
+    const auto it = std::lower_bound(dist_.begin(), dist_.end(), target);
+    if (it != dist_.end()) return static_cast<int>(it - dist_.begin());
     if (cruise_ <= 0.0) return kNever;
     const double extra = std::ceil((target - dist_.back()) / cruise_);
     const double total = size() + extra;

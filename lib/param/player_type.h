@@ -34,6 +34,9 @@ class DashDistanceTable {
     double distanceAfter(int cycles) const;
     // Fewest dashes that cover `dist`; 0 for dist <= 0; kNever if unreachable or NaN.
     int cyclesToCover(double dist) const;
+    // cyclesToCover(dist) <= cycles, without the search: the reach tests of the planner ask
+    // this thousands of times a cycle.
+    bool covers(double dist, int cycles) const;
 
   private:
     std::vector<double> dist_;

@@ -19,3 +19,7 @@ target_link_libraries(bench_action PRIVATE ss2d_action benchmark::benchmark)
 add_executable(bench_formation bench_formation.cpp)
 target_link_libraries(bench_formation PRIVATE ss2d_formation benchmark::benchmark)
 target_compile_definitions(bench_formation PRIVATE SS2D_FORMATION_DIR="${PROJECT_SOURCE_DIR}/formations-dt")
+
+# The chain-action search at its default budget (time, states and reach estimates a search).
+add_executable(bench_chain bench_chain.cpp)
+target_link_libraries(bench_chain PRIVATE ss2d_chain benchmark::benchmark)

@@ -225,6 +225,32 @@ TEST(PlayerTypeTest, CyclesToCover) {
     EXPECT_DOUBLE_EQ(empty.distanceAfter(5), 0.0);
 }
 
+TEST(PlayerTypeTest, CoversAgreesWithCyclesToCover) {
+    // covers(d, n) answers cyclesToCover(d) <= n without the search, in and past the table.
+    const ServerParam sp;
+    const DashDistanceTable table = PlayerType::makeDefault(sp).dashDistanceTable(sp);
+    for (double d = -1.0; d <= 60.0; d += 0.137) {
+        const int need = table.cyclesToCover(d);
+        for (int n = -1; n <= 60; ++n) {
+            EXPECT_EQ(table.covers(d, n), need <= n) << "d = " << d << ", n = " << n;
+        }
+    }
+    EXPECT_FALSE(table.covers(std::nan(""), 10));
+    EXPECT_FALSE(DashDistanceTable().covers(1.0, 10));
+    EXPECT_TRUE(DashDistanceTable().covers(0.0, 0));
+}
+
+TEST(PlayerTypeTest, ADippingTableCountsTheDistanceCoveredWithin) {
+    // Odd parameters could make a table dip; the lookups read it as the distance covered
+    // within n cycles, the running maximum, and the binary search stays exact.
+    const DashDistanceTable table({0.0, 1.0, 0.8, 2.0}, 1.0);
+    EXPECT_DOUBLE_EQ(table.distanceAfter(2), 1.0);
+    EXPECT_EQ(table.cyclesToCover(0.9), 1);
+    EXPECT_EQ(table.cyclesToCover(1.5), 3);
+    EXPECT_TRUE(table.covers(0.9, 2));
+    EXPECT_FALSE(table.covers(1.5, 2));
+}
+
 TEST(PlayerTypeTest, StaminaAndPower) {
     const ServerParam sp;
     const PlayerType t = PlayerType::makeDefault(sp);

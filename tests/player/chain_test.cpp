@@ -115,7 +115,26 @@ TEST(Context, AnOpponentNotSeenLatelyIsCreditedOneCycleOfStaleness) {
     // Three cycles of credit would have him there sooner still.
     const Vector2D dir = (Vector2D(15.0, 0.0) - s.ball).normalized();
     const double len = s.ball.dist({15.0, 0.0});
-    EXPECT_LT(f.ctx.pathReach(s.theirs[0], s.ball, dir, len, 1.8, 12, 1000, 0, 3), reach(5));
+    const auto path = f.ctx.ballPath(s.ball, dir, len, 1.8, 12);
+    EXPECT_LT(f.ctx.pathReach(s.theirs[0], path, 1000, 0, 3), reach(5));
+}
+
+TEST(Context, ReachesWithinAgreesWithReachCycles) {
+    // The pass and shot checks ask "there within n cycles?" in constant time; the answer
+    // must be the search's, for field players and for a goalie in his area (catch reach).
+    Fixture f;
+    for (const bool goalie : {false, true}) {
+        const Player o = f.opp(1, 40.0, 3.0, goalie);
+        for (double x = 30.0; x <= 55.0; x += 0.73) {
+            for (double y = -10.0; y <= 15.0; y += 0.91) {
+                const int need = f.ctx.reachCycles(o, {x, y});
+                for (int n = -1; n <= 25; ++n) {
+                    ASSERT_EQ(f.ctx.reachesWithin(o, {x, y}, n), need <= n)
+                        << "goalie " << goalie << " at (" << x << ", " << y << "), n = " << n;
+                }
+            }
+        }
+    }
 }
 
 TEST(PassGenerator, TheReceiverIsThereBeforeTheBall) {

@@ -76,27 +76,44 @@ Context::Context(const ServerParam& sp) : sp_(sp), ball_(sp) {}
 
 const DashDistanceTable& Context::dashTable(const PlayerType& type) const {
     // Built once per type and thread: the search asks thousands of times a cycle.
+    // Consecutive asks are mostly for the same player: remember the last one.
     static thread_local std::map<const PlayerType*, DashDistanceTable> tables;
+    static thread_local const PlayerType* last_type = nullptr;
+    static thread_local const DashDistanceTable* last_table = nullptr;
+    if (&type == last_type) return *last_table;
     auto it = tables.find(&type);
     if (it == tables.end()) it = tables.emplace(&type, type.dashDistanceTable(sp_)).first;
+    last_type = &type;
+    last_table = &it->second;
     return it->second;
+}
+
+double Context::reachRadius(const Player& p) const {
+    double reach = p.type->kickableArea(sp_);
+    // A goalie in his own penalty area can catch a little further.
+    if (p.goalie && p.pos.x > ServerParam::PENALTY_AREA_X &&
+        std::fabs(p.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH) {
+        reach = std::max(reach, p.type->reliableCatchableArea(sp_));
+    }
+    return reach;
 }
 
 int Context::reachCycles(const Player& p, const Vector2D& target) const {
     ++work_;
-    const PlayerType* type = p.type;
-    if (!type) return kNever;
-    double reach = type->kickableArea(sp_);
-    // A goalie in his own penalty area can catch a little further.
-    if (p.goalie && p.pos.x > ServerParam::PENALTY_AREA_X &&
-        std::fabs(p.pos.y) < ServerParam::PENALTY_AREA_HALF_WIDTH) {
-        reach = std::max(reach, type->reliableCatchableArea(sp_));
-    }
-    const double dist = p.pos.dist(target) - reach;
+    if (!p.type) return kNever;
+    const double dist = p.pos.dist(target) - reachRadius(p);
     if (dist <= 0.0) return 0;
-    const int dashes = dashTable(*type).cyclesToCover(dist);
+    const int dashes = dashTable(*p.type).cyclesToCover(dist);
     if (dashes == DashDistanceTable::kNever) return kNever;
     return dashes + (dist > 1.0 ? 1 : 0);  // most of the time one turn first
+}
+
+bool Context::reachesWithin(const Player& p, const Vector2D& target, int cycles) const {
+    ++work_;
+    if (!p.type || cycles < 0) return false;
+    const double dist = p.pos.dist(target) - reachRadius(p);
+    if (dist <= 0.0) return true;
+    return dashTable(*p.type).covers(dist, cycles - (dist > 1.0 ? 1 : 0));
 }
 
 int Context::receiverCycles(const Player& p, const Vector2D& target) const {
@@ -123,6 +140,7 @@ int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D&
                            double first_speed, int steps, int delay) const {
     const Vector2D dir = (to - from).r() > 1e-9 ? (to - from) / (to - from).r() : Vector2D(1, 0);
     const double len = from.dist(to);
+    const std::vector<Vector2D> path = ballPath(from, dir, len, first_speed, steps);
     int first = kNever;
     for (const Player& o : s.theirs) {
         // Far from the whole path: skip early (a player covers about 1 m per cycle).
@@ -130,16 +148,28 @@ int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D&
         const double along = std::clamp(rel.innerProduct(dir), 0.0, len);
         const double off = (from + dir * along).dist(o.pos);
         if (off > (steps + delay) * 1.05 + 3.0) continue;
-        first = pathReach(o, from, dir, len, first_speed, steps, first, -delay, o.staleCredit());
+        first = pathReach(o, path, first, -delay, o.staleCredit());
     }
     return first;
 }
 
-int Context::pathReach(const Player& o, const Vector2D& from, const Vector2D& dir, double len,
-                       double first_speed, int steps, int limit, int reaction, int credit) const {
+std::vector<Vector2D> Context::ballPath(const Vector2D& from, const Vector2D& dir, double len,
+                                        double first_speed, int steps) const {
+    std::vector<Vector2D> path;
+    path.reserve(static_cast<std::size_t>(std::max(steps, 0)));
+    for (int k = 1; k <= steps; ++k) {
+        path.push_back(from + dir * std::min(len, ball_.distanceAfter(first_speed, k)));
+    }
+    return path;
+}
+
+int Context::pathReach(const Player& o, const std::vector<Vector2D>& path, int limit, int reaction,
+                       int credit) const {
+    const int steps = static_cast<int>(path.size());
     for (int k = 1; k <= steps && k < limit; ++k) {
-        const Vector2D b = from + dir * std::min(len, ball_.distanceAfter(first_speed, k));
-        if (reachCycles(o, b) + reaction - credit <= k) return k;
+        if (reachesWithin(o, path[static_cast<std::size_t>(k - 1)], k - reaction + credit)) {
+            return k;
+        }
     }
     return limit;
 }
@@ -283,10 +313,10 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
         // Not opponentReach()'s pass rule: they see a shot a cycle after the kick at the
         // earliest (kShotReaction). Without that cycle no shot was found beyond 14 m.
         int opp = kNever;
-        const Vector2D dir = (target - s.ball) / dist;
+        const std::vector<Vector2D> path =
+            ctx.ballPath(s.ball, (target - s.ball) / dist, dist, speed, n);
         for (const Player& o : s.theirs) {
-            opp =
-                ctx.pathReach(o, s.ball, dir, dist, speed, n, opp, kShotReaction, o.staleCredit());
+            opp = ctx.pathReach(o, path, opp, kShotReaction, o.staleCredit());
         }
         if (opp <= n) continue;
         Candidate c;

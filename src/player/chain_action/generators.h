@@ -25,6 +25,8 @@ class Context {
     // Cycles for `p` to get within his kickable area of `target` (dash table, one turn when
     // far); staleness credited to opponents by the caller.
     int reachCycles(const Player& p, const Vector2D& target) const;
+    // reachCycles(p, target) <= cycles, in constant time (no dash-table search).
+    bool reachesWithin(const Player& p, const Vector2D& target, int cycles) const;
     // Cycles for a teammate to be at `target` ready to receive: a cycle to react (he learns of
     // the pass when he sees the kick or hears it), the turns his body direction and speed need
     // (inertia), then the dashes.
@@ -36,11 +38,15 @@ class Context {
     // that many cycles more.
     int opponentReach(const State& s, const Vector2D& from, const Vector2D& to, double first_speed,
                       int steps, int delay = 0) const;
-    // For one opponent `o`: the first cycle k (1..steps, below `limit`) at which he, reacting
-    // `reaction` cycles late and credited `credit` cycles, reaches the ball travelling from
-    // `from` along the unit vector `dir` for at most `len` metres; else `limit`.
-    int pathReach(const Player& o, const Vector2D& from, const Vector2D& dir, double len,
-                  double first_speed, int steps, int limit, int reaction, int credit) const;
+    // Where the ball is k = 1..steps cycles after leaving `from` with `first_speed` along the
+    // unit vector `dir`, stopping after `len` metres.
+    std::vector<Vector2D> ballPath(const Vector2D& from, const Vector2D& dir, double len,
+                                   double first_speed, int steps) const;
+    // For one opponent `o`: the first cycle k (1..path's length, below `limit`) at which he,
+    // reacting `reaction` cycles late and credited `credit` cycles, reaches the ball at
+    // path[k - 1] (a ballPath()); else `limit`.
+    int pathReach(const Player& o, const std::vector<Vector2D>& path, int limit, int reaction,
+                  int credit) const;
 
     // Reach estimates computed so far: the planner's unit of work. A budget in these units
     // stops the search at the same point in a live game and in its replay, which a CPU-time
@@ -54,6 +60,8 @@ class Context {
 
   private:
     const DashDistanceTable& dashTable(const PlayerType& type) const;
+    // His kickable area, or a goalie's reliable catch area inside his penalty area.
+    double reachRadius(const Player& p) const;
 
     ServerParam sp_;
     BallModel ball_;
