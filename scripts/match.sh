@@ -16,6 +16,10 @@
 #   scripts/match.sh plans RCG LOGDIR [--team NAME]
 #                                      the planner's decisions (debug logs, action-chain
 #                                      level) against the game: who got each pass, how late
+#   scripts/match.sh decisions LOGDIR_A LOGDIR_B [--team NAME]
+#                                      two sets of debug logs of the same recorded sessions
+#                                      (replayed with two builds or option sets) compared
+#                                      cycle by cycle: same decisions by third, top changes
 #
 # Each game runs a server in synch + auto mode and both teams, each process in its own
 # session; sides alternate (odd games: we are left). A game whose team does not connect

@@ -15,7 +15,7 @@ import time
 import uuid
 from typing import List, Optional
 
-from . import analysis, plans, report
+from . import analysis, decisions, plans, report
 from .game import DEFAULT_TEAM_ARGS, GameSpec, play_game
 from .procs import sweep, udp_ports_free
 
@@ -446,6 +446,23 @@ def cmd_plans(argv: List[str]) -> int:
     return 0
 
 
+def cmd_decisions(argv: List[str]) -> int:
+    """Two replays' debug logs of the same sessions, decision by decision."""
+    p = argparse.ArgumentParser(prog="match.sh decisions")
+    p.add_argument("logdir_a", help="debug logs (TEAM-UNUM.log) of the first replay")
+    p.add_argument("logdir_b", help="debug logs of the second replay")
+    p.add_argument("--team", default="ss2d", help="whose logs (default ss2d)")
+    a = p.parse_args(argv)
+    try:
+        c = decisions.compare(a.logdir_a, a.logdir_b, a.team)
+    except analysis.LogError as e:
+        _die(str(e))
+    if not c.pairs:
+        _die("no decisions in the logs (the action and action-chain debug levels are needed)")
+    print("\n".join(decisions.report(c)))
+    return 0
+
+
 def cmd_snapshot(argv: List[str]) -> int:
     """The field at chosen cycles of a game log, as a PNG."""
     p = argparse.ArgumentParser(prog="match.sh snapshot")
@@ -471,6 +488,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         return cmd_calibrate(argv[1:])
     if argv and argv[0] == "plans":
         return cmd_plans(argv[1:])
+    if argv and argv[0] == "decisions":
+        return cmd_decisions(argv[1:])
     if argv and argv[0] == "game":
         return cmd_game(argv[1:])
     if argv and argv[0] == "report":

@@ -12,7 +12,7 @@ set(SS2D_RCSSSERVER_LIBRARY_PATH "" CACHE STRING
 get_filename_component(_ss2d_scripts_dir ${CMAKE_CURRENT_SOURCE_DIR}/../../scripts ABSOLUTE)
 set(_ss2d_scripts_env "PYTHONPATH=${_ss2d_scripts_dir}" "PYTHONDONTWRITEBYTECODE=1")
 
-foreach(_mod logs stats report faults analysis plans think_report)
+foreach(_mod logs stats report faults analysis plans decisions think_report)
   add_test(NAME scripts_${_mod}
            COMMAND /usr/bin/python3 -m unittest -v test_${_mod}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
