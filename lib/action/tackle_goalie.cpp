@@ -175,13 +175,13 @@ bool GoalieMove::execute(const WorldModel& world, CommandBuffer& commands) const
     o.max_power = max_power;
     o.back_dash = true;
     if (GoToPoint(target, o).execute(world, commands)) return true;
-    // In place: the body square to the ball's line, so a shot either side is a full forward
-    // or back dash away, not a side dash at side_dash_rate (the neck keeps the ball in view).
+    // In place: facing the ball. The catch reaches only body +-90 degrees (min/max_catch_angle),
+    // so square to the ball's line (a full forward or back dash to either side) he could not
+    // catch a shot past his back. Against helios-base, 3.7 goals a game over 30 games facing
+    // the ball, 4.3 square on the same seeds; shots from 10-20 m went in as often (66%, 65%):
+    // the difference was fewer shots (6.5 a game, 8.0).
     const AngleDeg to_ball = (world.ball().pos - world.self().pos).th();
-    const AngleDeg body(world.self().body);
-    const AngleDeg a = to_ball + 90.0, b = to_ball - 90.0;
-    const AngleDeg face = std::fabs((a - body).degree()) <= std::fabs((b - body).degree()) ? a : b;
-    return TurnToAngle{face, 15.0}.execute(world, commands);
+    return TurnToAngle{to_ball, 15.0}.execute(world, commands);
 }
 
 std::optional<GoalieSave::Plan> GoalieSave::plan(const ActionContext& ctx, double reach,

@@ -35,8 +35,8 @@ struct GoalieCatch {
 
 // The goalie stands on the bisector of the angle the posts make at the ball, `depth` metres
 // from the goal centre (less when the ball is near; the guard point), or a little further out
-// where that leaves shots out of his reach (the cover point); square to the ball's line when
-// there (shots either side are forward or back dashes); moves backward when faster.
+// where that leaves shots out of his reach (the cover point); facing the ball when there (a
+// catch reaches only body +-90 degrees: both sides of him); moves backward when faster.
 struct GoalieMove {
     double depth = 4.0;
     double tolerance = 0.7;
@@ -48,7 +48,9 @@ struct GoalieMove {
     // What the goalie can do against a shot, for coverPoint(), from the physics models: how
     // far a shot (0.9 ball_speed_max) has gone k cycles after the kick, how far the goalie has
     // got from rest after n full dashes at the worse of the forward and back rates (standing
-    // square, a shot either side is one or the other), his reliable catch length.
+    // square, a shot either side is one or the other), his reliable catch length. (In place
+    // he now faces the ball and dashes sideways at side_dash_rate: the cover point is planned
+    // with the faster figure, as it was measured.)
     struct Reach {
         std::vector<double> shot_travel;  // [k]: metres after k cycles, k = 0..kHorizon
         std::vector<double> moved;        // [n]: metres after n dashes

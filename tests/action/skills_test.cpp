@@ -383,6 +383,29 @@ TEST(Goalie, SavesAShotWithoutTurningWhenSquareToTheBall) {
     EXPECT_FALSE(GoalieSave::plan(ActionContext(sp, type, self, ball), reach));
 }
 
+TEST(Goalie, InPlaceFacesTheBallSoBothSidesAreCatchable) {
+    // At his cover point and square to the ball's line, the goalie turns to face the ball: the
+    // catch reaches only body +-90 degrees, and square a shot past his back is out of it.
+    const ServerParam sp;
+    const GoalieMove::Reach r = GoalieMove::Reach::of(sp, PlayerType::makeDefault(sp));
+    test::Scene s;
+    s.goalie = true;
+    s.ball = {-38.0, 6.0};
+    s.self_pos = GoalieMove::coverPoint(s.ball, 4.0, r);
+    const double to_ball = (s.ball - s.self_pos).th().degree();
+    s.body = to_ball + 90.0;
+    CommandBuffer cb;
+    ASSERT_TRUE(GoalieMove().execute(test::makeWorld(s), cb));
+    const test::Scene next = test::step(s, cb);
+    EXPECT_LT(next.self_pos.dist(s.self_pos), 0.5);  // he stays there
+    EXPECT_LT(std::fabs((AngleDeg(next.body) - AngleDeg(to_ball)).degree()), 15.0);
+    // Facing it already: nothing more to do but stand.
+    s.body = to_ball;
+    CommandBuffer again;
+    GoalieMove().execute(test::makeWorld(s), again);
+    EXPECT_EQ(again.body().rfind("(turn", 0), std::string::npos);
+}
+
 // A save plan played out with the physics models: the goalie and the ball at its cycle.
 std::pair<PlayerState, BallState> playOutSave(const ServerParam& sp, const PlayerType& type,
                                               PlayerState s, BallState b,
