@@ -177,9 +177,9 @@ bool GoalieMove::execute(const WorldModel& world, CommandBuffer& commands) const
     if (GoToPoint(target, o).execute(world, commands)) return true;
     // In place: facing the ball. The catch reaches only body +-90 degrees (min/max_catch_angle),
     // so square to the ball's line (a full forward or back dash to either side) he could not
-    // catch a shot past his back. Against helios-base, 3.7 goals a game over 30 games facing
-    // the ball, 4.3 square on the same seeds; shots from 10-20 m went in as often (66%, 65%):
-    // the difference was fewer shots (6.5 a game, 8.0).
+    // catch a shot past his back. Against helios-base it is about even: 4.05 goals a game
+    // over 40 games facing the ball, 4.22 square on the same seeds (3.7 against 4.3 on the
+    // first three, 5.1 against 3.9 on the fourth); shots from 10-20 m went in as often.
     const AngleDeg to_ball = (world.ball().pos - world.self().pos).th();
     return TurnToAngle{to_ball, 15.0}.execute(world, commands);
 }
