@@ -200,23 +200,36 @@ TEST(PassGenerator, NoLongPassDownALaneNobodyHasLookedAtLately) {
     EXPECT_GT(passesTo(9), 0);
 }
 
-TEST(ShootGenerator, AnEmptyGoalFromTheBoxIsShotAndAGoalieNarrowsTheChoice) {
+double bestChance(const std::vector<Candidate>& shots, double min_abs_y, double max_abs_y) {
+    double best = 0.0;
+    for (const auto& c : shots) {
+        const double y = std::fabs(c.action.target.y);
+        if (y >= min_abs_y && y <= max_abs_y) best = std::max(best, c.action.success);
+    }
+    return best;
+}
+
+TEST(ShootGenerator, AnEmptyGoalIsAClearChanceAndAGoalieLowersTheShotsHeReaches) {
     Fixture f;
     State s = f.holding(38.0, 0.0);
     const auto open = run<ShootGenerator>(s, f.ctx);
-    EXPECT_EQ(open.size(), 7u);  // every aim point along the mouth
+    ASSERT_EQ(open.size(), 7u);  // every aim point along the mouth
+    for (const auto& c : open) {
+        EXPECT_DOUBLE_EQ(c.action.success, 0.85);
+        EXPECT_DOUBLE_EQ(c.action.target.x, ServerParam::PITCH_HALF_LENGTH);  // on the line
+    }
     s.theirs.push_back(f.opp(1, 51.5, 0.0, true));
     const auto guarded = run<ShootGenerator>(s, f.ctx);
-    EXPECT_LT(guarded.size(), open.size());
-    for (const auto& c : guarded) EXPECT_GT(std::fabs(c.action.target.y), 1.0);
+    // Straight at him the chance is gone or small; the corners keep the best of it.
+    EXPECT_LT(bestChance(guarded, 0.0, 1.0), 0.3);
+    EXPECT_GT(bestChance(guarded, 3.0, 10.0), bestChance(guarded, 0.0, 1.0));
     // From the halfway line there is no shot.
     EXPECT_TRUE(run<ShootGenerator>(f.holding(0.0, 0.0), f.ctx).empty());
 }
 
 TEST(ShootGenerator, AGoalieSeenAFewCyclesAgoStillLeavesTheCorners) {
     // He reacts a cycle after the kick, and only a cycle of staleness is credited: from 10 m a
-    // shot into either corner beats a goalie on his line seen three cycles ago (the pass
-    // rules, three cycles of credit and no reaction, found none).
+    // shot into either corner beats a goalie on his line seen three cycles ago.
     Fixture f;
     State s = f.holding(41.5, 0.0);
     Player keeper = f.opp(1, 51.5, 0.0, true);
@@ -224,10 +237,38 @@ TEST(ShootGenerator, AGoalieSeenAFewCyclesAgoStillLeavesTheCorners) {
     s.theirs.push_back(keeper);
     const auto shots = run<ShootGenerator>(s, f.ctx);
     ASSERT_FALSE(shots.empty());
-    for (const auto& c : shots) EXPECT_GT(std::fabs(c.action.target.y), 3.0) << "at the keeper";
-    // A defender on the line to a corner still blocks that corner.
+    EXPECT_GE(bestChance(shots, 3.0, 10.0), 0.6);
+    EXPECT_LT(bestChance(shots, 0.0, 1.0), bestChance(shots, 3.0, 10.0));
+    // A defender on the line to a corner blocks that corner: no shot there at any chance.
     s.theirs.push_back(f.opp(4, 46.5, 3.0));
     for (const auto& c : run<ShootGenerator>(s, f.ctx)) EXPECT_LT(c.action.target.y, 3.0);
+}
+
+TEST(ShootGenerator, TheChanceFallsWithTheGoaliesLead) {
+    EXPECT_DOUBLE_EQ(shotChance(5), 0.85);
+    EXPECT_DOUBLE_EQ(shotChance(1), 0.85);
+    EXPECT_GT(shotChance(1), shotChance(0));
+    EXPECT_GT(shotChance(0), shotChance(-1));
+    EXPECT_GT(shotChance(-1), shotChance(-2));
+    EXPECT_GT(shotChance(-2), 0.0);
+    EXPECT_DOUBLE_EQ(shotChance(-3), 0.0);  // two cycles early or more: no shot
+}
+
+TEST(FieldEvaluator, AShotIsWorthItsChance) {
+    Fixture f;
+    FieldEvaluator e;
+    const State s = f.holding(40.0, 0.0);
+    Action shot{Kind::Shoot, 7, 0, {52.5, 0.0}, 3.0, 5, 1};
+    shot.success = 0.85;
+    const double clear_chance = e.evaluate(s, {shot}, f.ctx);
+    shot.success = 0.12;
+    const double long_chance = e.evaluate(s, {shot}, f.ctx);
+    EXPECT_GT(clear_chance, long_chance);
+    // A clear chance beats the best place to have the ball without a shot (on the goal line,
+    // unpressed); a long one does not beat a good position near their goal.
+    State at_goal = f.holding(52.0, 0.0);
+    EXPECT_GT(clear_chance, e.evaluate(at_goal, {}, f.ctx));
+    EXPECT_LT(long_chance, e.evaluate(s, {}, f.ctx));
 }
 
 TEST(FieldEvaluator, OffensiveRiskFallsWithTheOpponentsDistance) {

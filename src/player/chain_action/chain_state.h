@@ -83,6 +83,7 @@ struct Action {
     double first_speed = 0.0;  // ball speed right after the kick (0 for hold)
     int duration = 0;          // cycles until the receiver controls the ball
     int safety_margin = 0;     // cycles the fastest opponent arrives after (≥ 1 to be generated)
+    double success = 1.0;      // the chance it comes off (a shot's: shotChance())
 };
 
 }  // namespace ss2d::chain

@@ -17,7 +17,11 @@ double FieldEvaluator::offensiveRisk(const State& s, const Context& ctx) const {
 double FieldEvaluator::evaluate(const State& s, const std::vector<Action>& path,
                                 const Context& ctx) const {
     const bool shot = !path.empty() && path.back().kind == Kind::Shoot;
-    if (shot) return w_.shoot_value + path.back().safety_margin - w_.per_action * path.size();
+    if (shot) {
+        const double p = path.back().success;
+        return w_.goal_value * p + w_.missed_shot_value * (1.0 - p) -
+               w_.per_action * static_cast<double>(path.size());
+    }
     const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
     double v = s.ball.x + std::max(0.0, w_.goal_bonus_radius - s.ball.dist(goal));
     if (s.holder == 0) {

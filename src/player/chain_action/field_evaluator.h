@@ -10,13 +10,17 @@ namespace ss2d::chain {
 // Scores a predicted state. The agent2d-style base: the ball's x plus a bonus for being near the
 // opponent goal. Cyrus2D's Offensive Risk Evaluation (ORE) subtracts a penalty indexed by the
 // cycles the fastest opponent needs to reach the ball holder: the nearer, the riskier (seven
-// descending values; beyond them no penalty). A shot that no one can stop is worth most.
+// descending values; beyond them no penalty). A shot is worth its chance (Action::success).
 class FieldEvaluator {
   public:
     struct Weights {
         double goal_bonus_radius = 40.0;  // metres from the goal where the bonus starts
         std::array<double, 7> ore = {30.0, 22.0, 15.0, 10.0, 6.0, 3.0, 1.0};
-        double shoot_value = 1000.0;
+        // A shot is worth its chance of a goal and, missed, about a ball lost far from our
+        // goal (their goal kick or the goalie's): a clear chance beats any state without a
+        // shot, a long one only a poor position.
+        double goal_value = 200.0;
+        double missed_shot_value = 20.0;
         double lost_ball_penalty = 30.0;  // a clear or a loose ball
         double per_action = 0.5;          // prefer shorter plans
     };

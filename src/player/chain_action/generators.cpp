@@ -1,6 +1,7 @@
 #include "chain_action/generators.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 
@@ -25,6 +26,11 @@ constexpr int kDirectPassSlack = 1;
 constexpr double kOwnAreaPassMargin = 3.0;  // no pass is received this close to our area
 constexpr double kShotRange = 30.0;         // metres from the goal centre
 constexpr int kShotReaction = 1;            // cycles before anyone reacts to a shot
+// A shot's chance by the goalie's lead at its path (shotChance()): beyond 1 cycle late he
+// is beaten kShotChanceClear of the time; 2 cycles early or more, no shot.
+constexpr int kShotMinGoalieLead = -2;
+constexpr double kShotChanceClear = 0.85;
+constexpr std::array<double, 3> kShotChanceByLead = {0.12, 0.3, 0.6};  // lead -2, -1, 0
 // A pass lane (+-15 degrees) from the holder not looked at for this many cycles on average
 // (capped at 10 a direction): no pass longer than kBlindLaneMaxPass, and a shorter one (beyond
 // kBlindLaneMinPass) is planned with kBlindLanePenalty cycles less margin.
@@ -295,6 +301,12 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
     }
 }
 
+double shotChance(int goalie_lead) {
+    if (goalie_lead < kShotMinGoalieLead) return 0.0;
+    if (goalie_lead > 0) return kShotChanceClear;
+    return kShotChanceByLead[static_cast<std::size_t>(goalie_lead - kShotMinGoalieLead)];
+}
+
 void ShootGenerator::generate(const State& s, const Context& ctx,
                               std::vector<Candidate>& out) const {
     const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
@@ -302,7 +314,9 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
     const double half = ctx.sp().goal_width * 0.5 - 0.7;
     const BallModel& ball = ctx.ball();
     for (double y = -half; y <= half + 1e-9; y += half / 3.0) {
-        const Vector2D target(ServerParam::PITCH_HALF_LENGTH + 0.5, y);
+        // On the line: a point behind it, from near the byline, is reached across the line
+        // outside the posts.
+        const Vector2D target(ServerParam::PITCH_HALF_LENGTH, y);
         const double dist = s.ball.dist(target);
         // Pressed, the shot is what one kick gives.
         const double speed =
@@ -312,15 +326,29 @@ void ShootGenerator::generate(const State& s, const Context& ctx,
         if (n == BallModel::kNever) continue;
         // Not opponentReach()'s pass rule: they see a shot a cycle after the kick at the
         // earliest (kShotReaction). Without that cycle no shot was found beyond 14 m.
-        int opp = kNever;
+        // A field player who gets to the ball's path blocks the shot; the goalie's lead (the
+        // cycles he is late at the point of the path he gets to soonest, < 0: early) gives
+        // its chance.
         const std::vector<Vector2D> path =
             ctx.ballPath(s.ball, (target - s.ball) / dist, dist, speed, n);
+        int field = kNever;
+        int goalie_lead = kNever;
         for (const Player& o : s.theirs) {
-            opp = ctx.pathReach(o, path, opp, kShotReaction, o.staleCredit());
+            if (!o.goalie) {
+                field = ctx.pathReach(o, path, field, kShotReaction, o.staleCredit());
+                continue;
+            }
+            for (int k = 1; k <= n; ++k) {
+                const int late = ctx.reachCycles(o, path[static_cast<std::size_t>(k - 1)]) +
+                                 kShotReaction - o.staleCredit() - k;
+                goalie_lead = std::min(goalie_lead, late);
+            }
         }
-        if (opp <= n) continue;
+        const double chance = shotChance(goalie_lead);
+        if (field <= n || chance <= 0.0) continue;
         Candidate c;
-        c.action = {Kind::Shoot, s.holder, 0, target, speed, n, opp - n};
+        c.action = {Kind::Shoot, s.holder, 0, target, speed, n, std::min(field - n, goalie_lead)};
+        c.action.success = chance;
         c.result = s;
         c.result.ball = target;
         c.result.holder = 0;

@@ -98,8 +98,14 @@ class DribbleGenerator final : public Generator {
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
 
-// Shots at points along the goal mouth, at full speed, that no opponent (goalie included)
-// reaches before the ball crosses the line; they react a cycle after the kick.
+// The chance of a shot whose path the goalie gets to `goalie_lead` cycles after the ball
+// (< 0: before it); 0 when there is no shot to take.
+double shotChance(int goalie_lead);
+
+// Shots at points along the goal line between the posts, at full speed, that no field player
+// of theirs reaches before the ball crosses the line; they react a cycle after the kick. The
+// goalie's lead at the ball's path gives the shot's chance (Action::success, shotChance()):
+// a shot he may well reach is still worth taking when nothing better is on.
 class ShootGenerator final : public Generator {
   public:
     const char* name() const override { return "shoot"; }
