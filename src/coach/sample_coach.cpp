@@ -52,6 +52,7 @@ std::optional<SampleCoach::Substitute> SampleCoach::chooseSubstitute(
     }
     if (tired == 0) return std::nullopt;
     auto usedUp = [&](int type) {
+        if (type == 0 && g.player_param.allow_mult_default_type) return false;
         return type < 0 || type >= static_cast<int>(used_for_subs.size()) ||
                used_for_subs[static_cast<std::size_t>(type)] >= g.player_param.pt_max;
     };
@@ -73,8 +74,21 @@ std::optional<SampleCoach::Substitute> SampleCoach::chooseSubstitute(
     return Substitute{tired, best};
 }
 
+void SampleCoach::countKickOffTypes(const CoachWorld& world, std::array<int, 64>& used) {
+    for (int unum = 1; unum <= 11; ++unum) {
+        const int type = world.teammate(unum).type;
+        if (type >= 0 && type < static_cast<int>(used.size())) {
+            ++used[static_cast<std::size_t>(type)];
+        }
+    }
+}
+
 void SampleCoach::decide(std::vector<std::string>& commands) {
     const GameState& g = game();
+    if (!kick_off_counted_ && g.mode != PlayMode::BeforeKickOff) {
+        countKickOffTypes(world(), used_for_subs_);
+        kick_off_counted_ = true;
+    }
     if (!graphic_sent_ && config().use_team_graphic && g.mode == PlayMode::BeforeKickOff) {
         for (auto& c : teamGraphicCommands()) commands.push_back(std::move(c));
         graphic_sent_ = true;

@@ -79,6 +79,24 @@ struct SubFixture {
     SubFixture() { w.game().team_name = "ss2d"; }
 };
 
+TEST(SampleCoach, TheTypesWornAtKickOffCountAsUsedSoATiredPlayerGetsAnother) {
+    // rcssserver counts every type on the field at the first kick-off as used
+    // (Team::assignPlayerTypes): with pt_max 1 a substitution into a player's own type is
+    // refused (no_left_of_that_type), and the coach picks a type nobody wears.
+    SubFixture f;
+    feed(f.w, staminaSay(4500, 9, 0.05));
+    SampleCoach::countKickOffTypes(f.w, f.used);
+    const int own = f.w.teammate(9).type;
+    EXPECT_EQ(f.used[static_cast<std::size_t>(own)], 11);  // all eleven wear the default
+    auto sub = SampleCoach::chooseSubstitute(f.w, f.fresh, f.used, 4510);
+    EXPECT_TRUE(!sub || sub->type != own);
+    // With allow_mult_default_type the default is never used up.
+    f.w.game().player_param.allow_mult_default_type = true;
+    sub = SampleCoach::chooseSubstitute(f.w, f.fresh, f.used, 4510);
+    ASSERT_TRUE(sub);
+    EXPECT_EQ(sub->type, 0);
+}
+
 TEST(SampleCoach, TheMostTiredPlayerWhoSaidSoIsSubstitutedWithHisOwnType) {
     SubFixture f;
     feed(f.w, staminaSay(4500, 7, 0.20));
