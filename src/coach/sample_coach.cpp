@@ -35,7 +35,7 @@ std::array<int, 12> SampleCoach::assignTypes(const PlayerTypes& types, const Ser
 
 std::optional<SampleCoach::Substitute> SampleCoach::chooseSubstitute(
     const CoachWorld& world, const std::array<int, 12>& fresh_since,
-    const std::array<int, 64>& used_for_subs, int now) {
+    const std::array<int, 64>& type_uses, int now) {
     const GameState& g = world.game();
     int tired = 0;
     double lowest = kTiredFraction;
@@ -53,8 +53,8 @@ std::optional<SampleCoach::Substitute> SampleCoach::chooseSubstitute(
     if (tired == 0) return std::nullopt;
     auto usedUp = [&](int type) {
         if (type == 0 && g.player_param.allow_mult_default_type) return false;
-        return type < 0 || type >= static_cast<int>(used_for_subs.size()) ||
-               used_for_subs[static_cast<std::size_t>(type)] >= g.player_param.pt_max;
+        return type < 0 || type >= static_cast<int>(type_uses.size()) ||
+               type_uses[static_cast<std::size_t>(type)] >= g.player_param.pt_max;
     };
     const int own = world.teammate(tired).type;
     if (!usedUp(own)) return Substitute{tired, own};
@@ -86,7 +86,7 @@ void SampleCoach::countKickOffTypes(const CoachWorld& world, std::array<int, 64>
 void SampleCoach::decide(std::vector<std::string>& commands) {
     const GameState& g = game();
     if (!kick_off_counted_ && g.mode != PlayMode::BeforeKickOff) {
-        countKickOffTypes(world(), used_for_subs_);
+        countKickOffTypes(world(), type_uses_);
         kick_off_counted_ = true;
     }
     if (!graphic_sent_ && config().use_team_graphic && g.mode == PlayMode::BeforeKickOff) {
@@ -104,14 +104,13 @@ void SampleCoach::decide(std::vector<std::string>& commands) {
     // when the others run dry (the stamina capacity of the second half).
     if (stoppage && g.time.cycle >= normal_end * 7 / 10 && g.time.cycle < normal_end &&
         subs_ < g.player_param.subs_max && g.time.cycle - last_sub_cycle_ > 5) {
-        if (const auto sub =
-                chooseSubstitute(world(), fresh_since_, used_for_subs_, g.time.cycle)) {
+        if (const auto sub = chooseSubstitute(world(), fresh_since_, type_uses_, g.time.cycle)) {
             commands.push_back(command::changePlayerType(sub->unum, sub->type));
             ++subs_;
             last_sub_cycle_ = g.time.cycle;
             fresh_since_[static_cast<std::size_t>(sub->unum)] = g.time.cycle;
-            if (sub->type >= 0 && sub->type < static_cast<int>(used_for_subs_.size())) {
-                ++used_for_subs_[static_cast<std::size_t>(sub->type)];
+            if (sub->type >= 0 && sub->type < static_cast<int>(type_uses_.size())) {
+                ++type_uses_[static_cast<std::size_t>(sub->type)];
             }
             debugLog().text(DebugLog::kTeam, "substitute " + std::to_string(sub->unum) + " type " +
                                                  std::to_string(sub->type));

@@ -33,13 +33,13 @@ class SampleCoach final : public CoachAgent {
     };
     static constexpr double kTiredFraction = 0.3;
     static constexpr int kStaminaFreshness = 100;
-    // `used_for_subs`: the server's count of each type's uses (Team::ptypeUsedCount): the
+    // `type_uses`: the server's count of each type's uses (Team::ptypeUsedCount): the
     // types worn at the first kick-off, then every substitution into a type. A type used
     // pt_max times is refused (no_left_of_that_type), the tired player's own type included,
     // unless it is the default and allow_mult_default_type is on.
     static std::optional<Substitute> chooseSubstitute(const CoachWorld& world,
                                                       const std::array<int, 12>& fresh_since,
-                                                      const std::array<int, 64>& used_for_subs,
+                                                      const std::array<int, 64>& type_uses,
                                                       int now);
     // At the first kick-off the server counts every type on the field as used once per player
     // wearing it (Team::assignPlayerTypes): add ours to `used`.
@@ -55,7 +55,7 @@ class SampleCoach final : public CoachAgent {
     int last_sub_cycle_ = -1000;
     std::array<int, 12> fresh_since_{};  // cycle of each unum's last substitution
     bool kick_off_counted_ = false;
-    std::array<int, 64> used_for_subs_{};  // each type's uses, as the server counts (ids < 64)
+    std::array<int, 64> type_uses_{};  // each type's uses, as the server counts (ids < 64)
 };
 
 }  // namespace ss2d

@@ -8,20 +8,15 @@
 #include "action/intercept.h"
 #include "action/kick_table.h"
 #include "action/tackle_goalie.h"
+#include "bench_params.h"
 #include "world/intercept_table.h"
 
 namespace {
 
 using namespace ss2d;
 
-const ServerParam& sp() {
-    static const ServerParam s{};
-    return s;
-}
-const PlayerType& type() {
-    static const PlayerType t = PlayerType::makeDefault(sp());
-    return t;
-}
+using bench::sp;
+using bench::type;
 
 void BM_KickTableBuild(benchmark::State& state) {
     for (auto _ : state) {

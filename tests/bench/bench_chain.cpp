@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench_params.h"
 #include "chain_action/chain_search.h"
 
 namespace {
@@ -14,14 +15,8 @@ namespace {
 using namespace ss2d;
 using namespace ss2d::chain;
 
-const ServerParam& sp() {
-    static const ServerParam s{};
-    return s;
-}
-const PlayerType& type() {
-    static const PlayerType t = PlayerType::makeDefault(sp());
-    return t;
-}
+using bench::sp;
+using bench::type;
 
 using Spots = std::vector<std::pair<double, double>>;
 
@@ -30,24 +25,19 @@ State scene(const Vector2D& ball, int holder, const Spots& ours, const Spots& th
     State s;
     s.ball = ball;
     s.holder = holder;
-    for (std::size_t i = 0; i < ours.size(); ++i) {
-        s.ours.push_back({static_cast<int>(i) + 1,
-                          {ours[i].first, ours[i].second},
-                          &type(),
-                          i == 0,
-                          0,
-                          std::nullopt,
-                          {}});
-    }
-    for (std::size_t i = 0; i < theirs.size(); ++i) {
-        s.theirs.push_back({static_cast<int>(i) + 1,
-                            {theirs[i].first, theirs[i].second},
+    auto add = [](std::vector<Player>& team, const Spots& spots) {
+        for (std::size_t i = 0; i < spots.size(); ++i) {
+            team.push_back({static_cast<int>(i) + 1,
+                            {spots[i].first, spots[i].second},
                             &type(),
                             i == 0,
                             0,
                             std::nullopt,
                             {}});
-    }
+        }
+    };
+    add(s.ours, ours);
+    add(s.theirs, theirs);
     s.offside_x = 44.0;
     return s;
 }
