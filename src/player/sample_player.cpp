@@ -285,6 +285,13 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
                             std::to_string(result.path.size()));
         debugLog().line(DebugLog::kActionChain, world().ball().pos.x, world().ball().pos.y,
                         first.target.x, first.target.y, "red");
+        const chain::PassReport& pr = ctx.passReport();
+        debugLog().text(DebugLog::kActionChain,
+                        "passes ahead " + std::to_string(pr.ahead) + " kept " +
+                            std::to_string(pr.passes) + " contested " +
+                            std::to_string(pr.contested) + " blind " + std::to_string(pr.blind) +
+                            " out_of_range " + std::to_string(pr.out_of_range) + " offside " +
+                            std::to_string(pr.offside) + " stale " + std::to_string(pr.stale));
         // From our own third a risky pass or dribble is a gift: only a clearly safe one (2
         // cycles of margin), else clear (below). At 3 cycles most of them were cleared, and
         // the clears were what they won back there: against helios-base 7.2 goals a game

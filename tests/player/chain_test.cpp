@@ -355,6 +355,47 @@ TEST(Context, AReceiverFacingAwayNeedsTurnsAndAReactionCycle) {
     EXPECT_EQ(ctx.receiverCycles(facing, {0.3, 0.0}), 1);
 }
 
+TEST(PassGenerator, ReportsWhyTheTeammatesUpfieldGotNoPass) {
+    const ServerParam sp;
+    const PlayerType type = PlayerType::makeDefault(sp);
+    const Context ctx(sp);
+    State s;
+    s.ball = {0.5, 0.0};
+    s.holder = 7;
+    s.offside_x = 20.0;
+    s.ours.push_back({7, {0.0, 0.0}, &type, false, 0, std::nullopt, {}});
+    s.ours.push_back({9, {15.0, 0.0}, &type, false, 0, std::nullopt, {}});    // open
+    s.ours.push_back({10, {15.0, 15.0}, &type, false, 0, std::nullopt, {}});  // marked
+    s.theirs.push_back({4, {15.0, 14.0}, &type, false, 0, std::nullopt, {}});
+    s.ours.push_back({11, {25.0, -10.0}, &type, false, 0, std::nullopt, {}});  // offside
+    s.ours.push_back({8, {15.0, -15.0}, &type, false, 8, std::nullopt, {}});   // not seen
+    s.ours.push_back({2, {-10.0, 0.0}, &type, false, 0, std::nullopt, {}});    // behind
+    std::vector<Candidate> out;
+    PassGenerator().generate(s, ctx, out);
+    const PassReport& r = ctx.passReport();
+    EXPECT_EQ(r.ahead, 4);
+    EXPECT_EQ(r.passes, 1);
+    EXPECT_EQ(r.contested, 1);
+    EXPECT_EQ(r.offside, 1);
+    EXPECT_EQ(r.stale, 1);
+    EXPECT_EQ(r.blind, 0);
+    EXPECT_EQ(r.out_of_range, 0);
+    bool to_ten = false;
+    for (const Candidate& c : out) to_ten = to_ten || c.action.to == 10;
+    EXPECT_FALSE(to_ten);
+    // Lanes not looked at: the open man's pass is safe by what we know, but not kept.
+    for (int deg = -40; deg < 40; deg += 5) s.dir_unseen[DirCounts::sector(deg)] = 8;
+    s.view_known = true;
+    const Context fresh(sp);
+    PassGenerator().generate(s, fresh, out);
+    EXPECT_EQ(fresh.passReport().blind, 1);
+    EXPECT_EQ(fresh.passReport().passes, 0);
+    // Only the root state is reported: deeper in a plan nothing is added.
+    s.time = 3;
+    PassGenerator().generate(s, fresh, out);
+    EXPECT_EQ(fresh.passReport().ahead, 4);
+}
+
 TEST(PassGenerator, NoPassToATeammateInAnOffsidePosition) {
     const ServerParam sp;
     const PlayerType type = PlayerType::makeDefault(sp);

@@ -38,6 +38,7 @@ constexpr double kBlindLaneCycles = 6.0;
 constexpr double kBlindLaneMinPass = 6.0;
 constexpr double kBlindLaneMaxPass = 10.0;
 constexpr int kBlindLanePenalty = 2;
+constexpr double kReportAheadX = 5.0;  // PassReport's "upfield of the ball"
 
 bool inField(const Vector2D& p, double margin = 1.0) {
     return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH - margin &&
@@ -183,10 +184,24 @@ int Context::pathReach(const Player& o, const std::vector<Vector2D>& path, int l
 void PassGenerator::generate(const State& s, const Context& ctx,
                              std::vector<Candidate>& out) const {
     const BallModel& ball = ctx.ball();
+    PassReport& report = ctx.passTally();
     for (const Player& r : s.ours) {
+        const bool ahead =
+            s.time == 0 && r.unum != s.holder && !r.goalie && r.pos.x >= s.ball.x + kReportAheadX;
+        report.ahead += ahead ? 1 : 0;
         // Never to our goalie: he may not catch it (back pass), and a ball he misses is a goal.
-        if (r.unum == s.holder || r.pos_count > 5 || r.goalie) continue;
-        if (r.pos.x > s.offside_x && r.pos.x > s.ball.x) continue;  // offside
+        if (r.unum == s.holder || r.goalie) continue;
+        if (r.pos_count > 5) {
+            report.stale += ahead ? 1 : 0;
+            continue;
+        }
+        if (r.pos.x > s.offside_x && r.pos.x > s.ball.x) {  // offside
+            report.offside += ahead ? 1 : 0;
+            continue;
+        }
+        bool kept = false;
+        bool tried = false;
+        bool blind = false;
         struct Point {
             Vector2D pos;
             Kind kind;
@@ -224,6 +239,8 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 if (*v0 * ball.decayPow(n) > kMaxArrivalSpeed) continue;
                 const int delay = two_kicks ? 1 : 0;
                 int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n, delay);
+                tried = true;
+                const bool safe_as_seen = opp > n;
                 if (s.time == 0 && s.view_known && dist > kBlindLaneMinPass &&
                     s.dir_unseen.meanAround((pt.pos - s.ball).th().degree(), 15.0) >=
                         kBlindLaneCycles) {
@@ -231,7 +248,11 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                     // we do not know: no long pass, a short one with less margin.
                     opp = dist > kBlindLaneMaxPass ? 0 : opp - kBlindLanePenalty;
                 }
-                if (opp <= n) break;  // slower passes only get worse
+                if (opp <= n) {
+                    blind = blind || safe_as_seen;
+                    break;  // slower passes only get worse
+                }
+                kept = true;
                 Candidate c;
                 c.action = {pt.kind, s.holder, r.unum, pt.pos, *v0, n + 1 + delay, opp - n};
                 c.result = s;
@@ -246,6 +267,12 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 out.push_back(std::move(c));
                 break;
             }
+        }
+        if (ahead) {
+            report.passes += kept ? 1 : 0;
+            report.blind += !kept && blind ? 1 : 0;
+            report.contested += tried && !kept && !blind ? 1 : 0;
+            report.out_of_range += tried ? 0 : 1;
         }
     }
 }

@@ -15,6 +15,18 @@ struct Candidate {
     State result;
 };
 
+// Why the teammates upfield of the ball (5 m or more) got no pass from the root state: one count
+// per teammate, by the first reason (a debug-log line for every search; no effect on the search).
+struct PassReport {
+    int ahead = 0;         // teammates 5 m or more upfield of the ball (not the goalie)
+    int stale = 0;         // not seen or heard of lately
+    int offside = 0;       // beyond the offside line
+    int blind = 0;         // safe by what we know, but down a lane not looked at lately
+    int contested = 0;     // every pass to him: an opponent reaches the ball's path first
+    int out_of_range = 0;  // no pass to try (too far, too fast to control, off the field)
+    int passes = 0;        // at least one pass kept
+};
+
 // What every generator may use: parameters, the ball model, and the reach test.
 class Context {
   public:
@@ -58,6 +70,11 @@ class Context {
     double holdPenalty() const { return hold_penalty_; }
     void setHoldPenalty(double p) { hold_penalty_ = p; }
 
+    // Filled by the pass generator from the root state (time 0); like work(), it is kept
+    // by a const context.
+    const PassReport& passReport() const { return pass_report_; }
+    PassReport& passTally() const { return pass_report_; }
+
   private:
     const DashDistanceTable& dashTable(const PlayerType& type) const;
     // His kickable area, or a goalie's reliable catch area inside his penalty area.
@@ -66,6 +83,7 @@ class Context {
     ServerParam sp_;
     BallModel ball_;
     mutable long work_ = 0;
+    mutable PassReport pass_report_;
     double hold_penalty_ = 0.0;
 };
 
