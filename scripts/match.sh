@@ -5,8 +5,9 @@
 #   scripts/match.sh --opponent START_SCRIPT --games N [-j J] [--out DIR]
 #                    [--server-opt OPT]... [--seed S] [options]
 #   scripts/match.sh report DIR        re-make the table, CSV and PNG of a finished run
-#   scripts/match.sh analyze DIR|RCG... [--team NAME] [--shots] [--csv FILE]
-#                                      goals, shots (and how each ended), the ball's share
+#   scripts/match.sh analyze DIR|RCG... [--team NAME] [--shots] [--goals] [--csv FILE]
+#                                      goals, shots (and how each ended), where each goal
+#                                      against began (--goals), the ball's share
 #                                      of play in each third, kicks, tackles, fouls, back
 #                                      passes, free-kick faults, drop balls per game
 #   scripts/match.sh snapshot RCG OUT.png CYCLE...   the field at those cycles, as a PNG

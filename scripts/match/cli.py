@@ -352,6 +352,7 @@ ANALYSIS_COLUMNS = ("goals_for", "goals_against", "shots_for", "shots_against", 
                     "their_third", "kicks", "tackles", "opp_tackles", "losses",
                     "losses_own_third", "opp_wins_own_third", "contested_losses",
                     "losses_tackled", "losses_long", "losses_dribble", "losses_pass",
+                    "goals_against_won_own_third",
                     "passes", "passes_completed", "passes_forward",
                     "passes_forward_completed", "possessions", "poss_to_their_third",
                     "poss_own_out", "poss_mid_to_their_third", "carry_speed",
@@ -366,6 +367,8 @@ def cmd_analyze(argv: List[str]) -> int:
     p.add_argument("--team", default="ss2d", help="whose numbers (default ss2d)")
     p.add_argument("--csv", help="also write the table here")
     p.add_argument("--shots", action="store_true", help="list every shot")
+    p.add_argument("--goals", action="store_true",
+                   help="list every goal against: where and how the scorers' spell began")
     a = p.parse_args(argv)
     try:
         logs = analysis.game_logs(a.paths)
@@ -383,6 +386,14 @@ def cmd_analyze(argv: List[str]) -> int:
                     print("  shot %d %s%d from (%.1f, %.1f) %.2f m/cycle, y at the line %.1f: %s"
                           % (s.cycle, s.side, s.unum, s.x, s.y, s.speed, s.y_at_line,
                              s.outcome))
+            if a.goals:
+                for o in analysis.goal_origins(game, side):
+                    how = ("after a restart" if o.how == "restart"
+                           else "after our ball was lost (%s)" % o.how)
+                    print("  goal against at %d: their spell from %d (%s%d at (%.1f, %.1f)), "
+                          "%s, %s, %d cycles" % (o.goal_cycle, o.start.cycle, o.start.side,
+                                                 o.start.unum, o.start.x, o.start.y, o.zone,
+                                                 how, o.cycles))
     except analysis.LogError as e:
         _die(str(e))
     print("mean of %d: " % len(rows) + " ".join(

@@ -82,6 +82,41 @@ def scripted_game():
     return lines
 
 
+def turnover_goal_game():
+    """l3 passes at cycle 2 from (-30, 5); r9 cuts it out 3.9 m on at 4 and shoots; goal_r at
+    8. Before it, r scores straight from the kick-off spell (goal_r at 1 after r10's kick)."""
+    gk = player("l", 1, -50, 0, goalie=True)
+    return ["(playmode 0 play_on)",
+            show(0, (-45, 0, 0, 0), [gk, player("r", 10, -44.5, 0), player("l", 3, -30.5, 5),
+                                     player("r", 9, -36, 5)]),
+            show(1, (-48, 0, -3, 0), [gk, player("r", 10, -44.5, 0, kick=1),
+                                      player("l", 3, -30.5, 5), player("r", 9, -36, 5)]),
+            "(playmode 1 goal_r)", "(playmode 2 play_on)",
+            show(2, (-32, 5, -2, 0), [gk, player("l", 3, -30.5, 5, kick=1),
+                                      player("r", 9, -36, 5, kick=0)]),
+            show(3, (-33.9, 5, -1.88, 0), [gk, player("l", 3, -30.5, 5, kick=1),
+                                           player("r", 9, -36, 5)]),
+            show(4, (-36.5, 5, -2.6, 0), [gk, player("l", 3, -30.5, 5, kick=1),
+                                          player("r", 9, -36, 5, kick=1)]),
+            show(5, (-39, 5, -2.4, 0), [gk, player("l", 3, -30.5, 5, kick=1),
+                                        player("r", 9, -36, 5, kick=1)]),
+            "(playmode 8 goal_r)"]
+
+
+class GoalOrigins(unittest.TestCase):
+    def test_where_and_how_the_scorers_spell_began(self):
+        with Log(turnover_goal_game()) as g:
+            origins = analysis.goal_origins(g, "l")
+            left = analysis.summary(g, "l")
+            right = analysis.goal_origins(g, "r")
+        self.assertEqual([(o.goal_cycle, o.start.unum, o.zone, o.how, o.cycles)
+                          for o in origins],
+                         [(1, 10, "own_third", "restart", 0),
+                          (8, 9, "own_third", "pass", 4)])
+        self.assertEqual(left["goals_against_won_own_third"], 2)
+        self.assertEqual(right, [])  # l scored none
+
+
 class TouchesAndShots(unittest.TestCase):
     def test_touches_come_from_the_counters(self):
         with Log(scripted_game()) as g:
