@@ -261,6 +261,11 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     // In our own third a ball lost is a shot against us: only a sure pass or dribble, or a
     // hold while nobody is near (the risky check below clears instead of anything less).
     const bool own_third = world().ball().pos.x < kDefensiveZoneX;
+    // There, too, the plan starts with a pass or dribble we would risk: searched for among
+    // those alone, not thrown away afterwards for a clear. Against helios-base most of our
+    // balls lost in our third came from those clears (19 of 24 lost by a field player's kick
+    // in three games followed a dribble planned with 1 cycle of margin).
+    if (world().ball().pos.x < kOwnThirdSafeX) ctx.setFirstMoveMargin(kOwnThirdSafeMargin);
     const auto result = (set_play ? restart_search_ : search_).search(root, ctx);
     // There the ball is held only while nobody is near, and not for long.
     const bool may_hold = nearestOpponentToBall() > 6.0 && hold_streak_ < kMaxFallbackHold;
@@ -293,12 +298,13 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
                             " out_of_range " + std::to_string(pr.out_of_range) + " offside " +
                             std::to_string(pr.offside) + " stale " + std::to_string(pr.stale));
         // From our own third a risky pass or dribble is a gift: only a clearly safe one (2
-        // cycles of margin), else clear (below). At 3 cycles most of them were cleared, and
-        // the clears were what they won back there: against helios-base 7.2 goals a game
-        // over 4 paired runs of 10, against 7.7.
+        // cycles of margin; at 3 most plans were cleared, and the clears were what they won
+        // back there: against helios-base 7.2 goals a game over 4 paired runs of 10, against
+        // 7.7). The search plans no other there (firstMoveMargin); a hold with them near is
+        // still cleared (below).
         const bool safe_hold = first.kind == chain::Kind::Hold && may_hold;
-        const bool risky = world().ball().pos.x < -25.0 && first.kind != chain::Kind::Shoot &&
-                           first.kind != chain::Kind::Clear &&
+        const bool risky = world().ball().pos.x < kOwnThirdSafeX &&
+                           first.kind != chain::Kind::Shoot && first.kind != chain::Kind::Clear &&
                            first.safety_margin < kOwnThirdSafeMargin && !safe_hold;
         // A goal kick must leave our area in one go: the taker may not kick it again after a
         // dash before it has (free_kick_fault), and nobody else may play it there.

@@ -135,6 +135,7 @@ class SamplePlayer final : public PlayerAgent {
     std::optional<Vector2D> look_point_;
     bool lookBeforeKick(const Vector2D& target, CommandBuffer& commands);
     static constexpr int kOwnThirdSafeMargin = 2;     // cycles, for a pass or dribble there
+    static constexpr double kOwnThirdSafeX = -25.0;   // ... behind this x
     static constexpr double kLookUnseenCycles = 6.0;  // mean over the lane's +-15 degrees
     static constexpr int kLookSpareCycles = 2;        // their fastest at least this far off
     static constexpr int kLookTurnSpareCycles = 4;    // to turn for a lane behind us

@@ -318,6 +318,31 @@ TEST(ChainSearch, PressedInMidfieldItPassesToTheFreeForward) {
     EXPECT_GT(r.nodes, 0);
 }
 
+TEST(ChainSearch, FromOurThirdTheFirstMoveHasTheMarginAsked) {
+    // In our third the player risks no pass or dribble with under 2 cycles of margin: asked
+    // for that margin, the search finds the best chain among the others, instead of a best
+    // chain the player then throws away for a clear.
+    Fixture f;
+    State s = f.holding(-40.0, 0.0);
+    s.theirs.push_back(f.opp(4, -35.5, 1.5));
+    s.theirs.push_back(f.opp(5, -37.0, -4.0));
+    s.ours.push_back(f.mate(6, -33.0, 8.0));
+    s.ours.push_back(f.mate(2, -45.0, -12.0));
+    ChainSearch search;
+    EXPECT_EQ(f.ctx.firstMoveMargin(), 0);
+    const auto any = search.search(s, f.ctx);
+    ASSERT_FALSE(any.path.empty());
+    EXPECT_EQ(any.path.front().kind, Kind::Dribble);
+    EXPECT_LT(any.path.front().safety_margin, 2);
+    Context strict(f.sp);
+    strict.setFirstMoveMargin(2);
+    const auto safe = search.search(s, strict);
+    ASSERT_FALSE(safe.path.empty());
+    const Kind k = safe.path.front().kind;
+    EXPECT_TRUE(k == Kind::Pass || k == Kind::LeadPass || k == Kind::ThroughPass) << kindName(k);
+    EXPECT_GE(safe.path.front().safety_margin, 2);
+}
+
 TEST(ChainSearch, NearTheGoalItShootsAndTheBudgetIsKept) {
     Fixture f;
     State s = f.holding(36.0, 5.0);

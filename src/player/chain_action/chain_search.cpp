@@ -46,6 +46,11 @@ ChainSearch::Result ChainSearch::search(const State& root, const Context& ctx) c
         candidates.clear();
         for (const auto& g : generators_) g->generate(node.state, ctx, candidates);
         for (Candidate& c : candidates) {
+            const bool move = c.action.kind != Kind::Shoot && c.action.kind != Kind::Clear &&
+                              c.action.kind != Kind::Hold;
+            if (node.path.empty() && move && c.action.safety_margin < ctx.firstMoveMargin()) {
+                continue;
+            }
             Node child{std::move(c.result), node.path, 0.0};
             // The one-kick limits are the root's ball position's.
             child.state.one_kick = false;

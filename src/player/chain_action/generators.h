@@ -70,6 +70,13 @@ class Context {
     double holdPenalty() const { return hold_penalty_; }
     void setHoldPenalty(double p) { hold_penalty_ = p; }
 
+    // A chain's first pass or dribble needs this many cycles of safety margin (0: any);
+    // holds, shots and clears are not held to it. The player sets it in our own third, where
+    // he would not risk a thinner one (he cleared instead, and the clears were what they won
+    // back there).
+    int firstMoveMargin() const { return first_move_margin_; }
+    void setFirstMoveMargin(int cycles) { first_move_margin_ = cycles; }
+
     // Filled by the pass generator from the root state (time 0); like work(), it is kept
     // by a const context.
     const PassReport& passReport() const { return pass_report_; }
@@ -85,6 +92,7 @@ class Context {
     mutable long work_ = 0;
     mutable PassReport pass_report_;
     double hold_penalty_ = 0.0;
+    int first_move_margin_ = 0;
 };
 
 // An action generator proposes actions for the holder in state `s` and predicts their
