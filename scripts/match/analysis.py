@@ -415,11 +415,12 @@ def goal_origins(game: Game, side: str,
     ordered = _in_play_order(touches(game) if touch_list is None else touch_list)
     by_cycle = {f.cycle: f for f in game.frames}
     lost = {(b.cycle, b.unum): (a, b, c) for a, b, c in turnovers(game, side, ordered)}
+    cycles = [t.cycle for t in ordered]
     out: List[GoalOrigin] = []
     for gc, mode in game.modes:
         if mode != "goal_" + other:
             continue
-        j = bisect.bisect_right([t.cycle for t in ordered], gc) - 1
+        j = bisect.bisect_right(cycles, gc) - 1
         first = None
         while j >= 0 and ordered[j].side == other:
             first = ordered[j]

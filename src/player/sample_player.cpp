@@ -300,12 +300,10 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
         // From our own third a risky pass or dribble is a gift: only a clearly safe one (2
         // cycles of margin; at 3 most plans were cleared, and the clears were what they won
         // back there: against helios-base 7.2 goals a game over 4 paired runs of 10, against
-        // 7.7). The search plans no other there (firstMoveMargin); a hold with them near is
-        // still cleared (below).
-        const bool safe_hold = first.kind == chain::Kind::Hold && may_hold;
-        const bool risky = world().ball().pos.x < kOwnThirdSafeX &&
-                           first.kind != chain::Kind::Shoot && first.kind != chain::Kind::Clear &&
-                           first.safety_margin < kOwnThirdSafeMargin && !safe_hold;
+        // 7.7). The search plans no other there (firstMoveMargin above); what is left to
+        // refuse is a hold with them near, which is cleared instead (below).
+        const bool risky =
+            world().ball().pos.x < kOwnThirdSafeX && first.kind == chain::Kind::Hold && !may_hold;
         // A goal kick must leave our area in one go: the taker may not kick it again after a
         // dash before it has (free_kick_fault), and nobody else may play it there.
         const bool goal_kick =

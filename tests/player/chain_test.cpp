@@ -381,23 +381,20 @@ TEST(Context, AReceiverFacingAwayNeedsTurnsAndAReactionCycle) {
 }
 
 TEST(PassGenerator, ReportsWhyTheTeammatesUpfieldGotNoPass) {
-    const ServerParam sp;
-    const PlayerType type = PlayerType::makeDefault(sp);
-    const Context ctx(sp);
-    State s;
-    s.ball = {0.5, 0.0};
-    s.holder = 7;
+    Fixture f;
+    State s = f.holding(0.0, 0.0);
     s.offside_x = 20.0;
-    s.ours.push_back({7, {0.0, 0.0}, &type, false, 0, std::nullopt, {}});
-    s.ours.push_back({9, {15.0, 0.0}, &type, false, 0, std::nullopt, {}});    // open
-    s.ours.push_back({10, {15.0, 15.0}, &type, false, 0, std::nullopt, {}});  // marked
-    s.theirs.push_back({4, {15.0, 14.0}, &type, false, 0, std::nullopt, {}});
-    s.ours.push_back({11, {25.0, -10.0}, &type, false, 0, std::nullopt, {}});  // offside
-    s.ours.push_back({8, {15.0, -15.0}, &type, false, 8, std::nullopt, {}});   // not seen
-    s.ours.push_back({2, {-10.0, 0.0}, &type, false, 0, std::nullopt, {}});    // behind
+    s.ours.push_back(f.mate(9, 15.0, 0.0));    // open
+    s.ours.push_back(f.mate(10, 15.0, 15.0));  // marked
+    s.theirs.push_back(f.opp(4, 15.0, 14.0));
+    s.ours.push_back(f.mate(11, 25.0, -10.0));  // offside
+    Player unseen = f.mate(8, 15.0, -15.0);
+    unseen.pos_count = 8;
+    s.ours.push_back(unseen);
+    s.ours.push_back(f.mate(2, -10.0, 0.0));  // behind
     std::vector<Candidate> out;
-    PassGenerator().generate(s, ctx, out);
-    const PassReport& r = ctx.passReport();
+    PassGenerator().generate(s, f.ctx, out);
+    const PassReport& r = f.ctx.passReport();
     EXPECT_EQ(r.ahead, 4);
     EXPECT_EQ(r.passes, 1);
     EXPECT_EQ(r.contested, 1);
@@ -411,7 +408,7 @@ TEST(PassGenerator, ReportsWhyTheTeammatesUpfieldGotNoPass) {
     // Lanes not looked at: the open man's pass is safe by what we know, but not kept.
     for (int deg = -40; deg < 40; deg += 5) s.dir_unseen[DirCounts::sector(deg)] = 8;
     s.view_known = true;
-    const Context fresh(sp);
+    const Context fresh(f.sp);
     PassGenerator().generate(s, fresh, out);
     EXPECT_EQ(fresh.passReport().blind, 1);
     EXPECT_EQ(fresh.passReport().passes, 0);
