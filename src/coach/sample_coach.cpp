@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 #include "protocol/command.h"
 #include "team_graphic.h"
@@ -13,22 +15,74 @@ std::array<int, 12> SampleCoach::assignTypes(const PlayerTypes& types, const Ser
                                              const PlayerParam& pp) {
     std::array<int, 12> out{};
     out.fill(0);
-    // Faster first; among equals, the one that tires less.
-    std::vector<int> ids(static_cast<std::size_t>(std::max(0, types.size() - 1)));
-    std::iota(ids.begin(), ids.end(), 1);
+    // Faster first; among equals, the one that tires less. The default type is one of them:
+    // without allow_mult_default_type it too is worn by at most pt_max players (the server
+    // hands out types 1-10 to players 2-11 as they connect), so every field player gets the
+    // best type left, not only those a type faster than the default is left for.
+    std::vector<int> ids(static_cast<std::size_t>(std::max(0, types.size())));
+    std::iota(ids.begin(), ids.end(), 0);
     auto score = [&](int id) {
         const PlayerType* t = types.get(id);
-        return t->realSpeedMax(sp) + 0.002 * (t->stamina_inc_max - 45.0);
+        return t ? t->realSpeedMax(sp) + 0.002 * (t->stamina_inc_max - 45.0) : -1.0;
     };
     std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) { return score(a) > score(b); });
-    const double default_score = score(0);
     std::map<int, int> used;
-    std::size_t next = 0;
+    used[0] = 1;  // the goalie keeps the default type
+    auto room = [&](int id) {
+        return (id == 0 && pp.allow_mult_default_type) || used[id] < pp.pt_max;
+    };
     for (int unum : kPriority) {
-        while (next < ids.size() && used[ids[next]] >= pp.pt_max) ++next;
-        if (next >= ids.size() || score(ids[next]) <= default_score) break;
-        out[static_cast<std::size_t>(unum)] = ids[next];
-        ++used[ids[next]];
+        for (int id : ids) {
+            if (score(id) < 0.0 || !room(id)) continue;
+            out[static_cast<std::size_t>(unum)] = id;
+            ++used[id];
+            break;
+        }
+    }
+    return out;
+}
+
+std::vector<std::pair<int, int>> SampleCoach::typeChanges(std::array<int, 12> current,
+                                                          const std::array<int, 12>& plan,
+                                                          int type_count, const PlayerParam& pp) {
+    // Before kick-off the server refuses a type that pt_max teammates already wear, so the
+    // changes go in an order where each type is free when asked for; a ring of players who
+    // want each other's types is broken by parking one of them on a type nobody wants.
+    std::map<int, int> held;
+    for (int u = 1; u <= 11; ++u) ++held[current[static_cast<std::size_t>(u)]];
+    auto room = [&](int id) {
+        return (id == 0 && pp.allow_mult_default_type) || held[id] < pp.pt_max;
+    };
+    auto move = [&](int u, int id, std::vector<std::pair<int, int>>& out) {
+        int& now = current[static_cast<std::size_t>(u)];
+        --held[now];
+        ++held[id];
+        now = id;
+        out.emplace_back(u, id);
+    };
+    std::vector<std::pair<int, int>> out;
+    std::vector<int> pending;
+    for (int u = 1; u <= 11; ++u) {
+        if (plan[static_cast<std::size_t>(u)] != current[static_cast<std::size_t>(u)])
+            pending.push_back(u);
+    }
+    while (!pending.empty()) {
+        auto it = std::find_if(pending.begin(), pending.end(),
+                               [&](int u) { return room(plan[static_cast<std::size_t>(u)]); });
+        if (it != pending.end()) {
+            move(*it, plan[static_cast<std::size_t>(*it)], out);
+            pending.erase(it);
+            continue;
+        }
+        int park = -1;
+        for (int id = 0; id < type_count && park < 0; ++id) {
+            const bool wanted = std::any_of(pending.begin(), pending.end(), [&](int u) {
+                return plan[static_cast<std::size_t>(u)] == id;
+            });
+            if (!wanted && room(id)) park = id;
+        }
+        if (park < 0) break;  // nowhere to park: the rest keep their types
+        move(pending.front(), park, out);
     }
     return out;
 }
@@ -116,13 +170,19 @@ void SampleCoach::decide(std::vector<std::string>& commands) {
                                                  std::to_string(sub->type));
         }
     }
-    if (!types_assigned_ && g.mode == PlayMode::BeforeKickOff && g.player_types.received(1)) {
+    // Once the whole team is on the field: a player who connects later takes the lowest type
+    // left, whatever was planned for him.
+    bool all_here = true;
+    for (int unum = 1; unum <= 11; ++unum) all_here = all_here && world().teammate(unum).seen;
+    if (!types_assigned_ && g.mode == PlayMode::BeforeKickOff && g.player_types.received(1) &&
+        all_here) {
+        std::array<int, 12> current{};
+        for (int unum = 1; unum <= 11; ++unum)
+            current[static_cast<std::size_t>(unum)] = world().teammate(unum).type;
         const auto plan = assignTypes(g.player_types, g.server_param, g.player_param);
-        for (int unum = 2; unum <= 11; ++unum) {
-            if (plan[static_cast<std::size_t>(unum)] != 0) {
-                commands.push_back(
-                    command::changePlayerType(unum, plan[static_cast<std::size_t>(unum)]));
-            }
+        for (const auto& [unum, type] :
+             typeChanges(current, plan, g.player_types.size(), g.player_param)) {
+            commands.push_back(command::changePlayerType(unum, type));
         }
         types_assigned_ = true;
         debugLog().text(DebugLog::kTeam, "assigned " + std::to_string(commands.size()) + " types");

@@ -2,14 +2,16 @@
 
 #include <array>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "agent/coach_agent.h"
 
 namespace ss2d {
 
-// The team's online coach. Before kick-off it sends the team graphic and gives the fastest
-// heterogeneous types to the players who run most (forwards and wide players first), within the
-// server's limit of pt_max players per type; the goalie keeps the default type. During the
+// The team's online coach. Before kick-off it sends the team graphic and gives every field
+// player the fastest heterogeneous type left (kPriority's order), within the server's limit of
+// pt_max players per type; the goalie keeps the default type. During the
 // game it substitutes tired players at stoppages (the server allows subs_max, never in
 // play_on): a substitute comes on with a full tank (stamina, recovery and capacity).
 class SampleCoach final : public CoachAgent {
@@ -17,11 +19,20 @@ class SampleCoach final : public CoachAgent {
     explicit SampleCoach(CoachConfig config) : CoachAgent(std::move(config)) {}
 
     // The uniform numbers in the order they get a faster type.
-    static constexpr int kPriority[10] = {11, 10, 9, 8, 7, 6, 4, 5, 2, 3};
+    // The centre backs early: against helios-base the long balls behind our back line went to
+    // its fastest forwards, and our backs had the slowest types of all (the server's).
+    static constexpr int kPriority[10] = {11, 2, 3, 10, 9, 4, 5, 6, 7, 8};
 
-    // Type per uniform number (index 1..11) for the given types: pure, so it can be tested.
+    // Type per uniform number (index 1..11) for the given types: the goalie keeps the
+    // default, the field players in kPriority order take the fastest types left (pt_max
+    // each, the default's own included). Pure, so it can be tested.
     static std::array<int, 12> assignTypes(const PlayerTypes& types, const ServerParam& sp,
                                            const PlayerParam& pp);
+    // The (unum, type) commands that take the team from `current` to `plan`, in an order the
+    // server accepts: each type asked for has room (pt_max) at that moment. Pure.
+    static std::vector<std::pair<int, int>> typeChanges(std::array<int, 12> current,
+                                                        const std::array<int, 12>& plan,
+                                                        int type_count, const PlayerParam& pp);
 
     // A substitution now, as (unum, type): the most tired field player who said he is below
     // kTiredFraction in the last kStaminaFreshness cycles (and since his last substitution),

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <array>
+#include <set>
+
 #include "sample_coach.h"
 
 namespace ss2d {
@@ -18,22 +21,36 @@ PlayerTypes typesWithRates(const ServerParam& sp, const std::vector<double>& rat
     return types;
 }
 
-TEST(SampleCoach, FastestTypesGoToTheForwardsOncePerType) {
+TEST(SampleCoach, EveryFieldPlayerGetsTheFastestTypeLeftOncePerType) {
     const ServerParam sp;
-    const PlayerParam pp;  // pt_max 1
-    // Type 3 fastest (terminal speed 0.0070*100/0.6 = 1.1667), then 1 (1.0833); type 2 is
-    // slower than the default (1.0) and must not be used.
+    const PlayerParam pp;  // pt_max 1, and the default type counts towards it
+    // Type 3 fastest (terminal speed 0.0070*100/0.6 = 1.1667), then 1 (1.0833), then the
+    // default (1.0), which the goalie wears; types 4-17 at 0.9167, type 2 slowest (0.8333).
     std::vector<double> rates(17, 0.0055);
     rates[0] = 0.0065;
     rates[1] = 0.0050;
     rates[2] = 0.0070;
-    for (std::size_t i = 3; i < rates.size(); ++i) rates[i] = 0.0055;  // slower than default
-    const PlayerTypes types = typesWithRates(sp, rates);
-    const auto plan = SampleCoach::assignTypes(types, sp, pp);
+    const auto plan = SampleCoach::assignTypes(typesWithRates(sp, rates), sp, pp);
+    EXPECT_EQ(plan[1], 0);   // the goalie keeps the default
+    EXPECT_EQ(plan[11], 3);  // the first in SampleCoach::kPriority
+    EXPECT_EQ(plan[2], 1);   // then a centre back
+    std::set<int> worn{plan[1]};
+    for (int unum = 2; unum <= 11; ++unum) {
+        const int t = plan[static_cast<std::size_t>(unum)];
+        EXPECT_TRUE(worn.insert(t).second) << "type " << t << " twice";
+        EXPECT_NE(t, 2) << "the slowest type, with faster ones left";
+    }
+}
+
+TEST(SampleCoach, TheDefaultTypeForAllWhenTheServerAllowsIt) {
+    const ServerParam sp;
+    PlayerParam pp;
+    pp.allow_mult_default_type = true;
+    std::vector<double> rates(17, 0.0055);
+    rates[2] = 0.0070;
+    const auto plan = SampleCoach::assignTypes(typesWithRates(sp, rates), sp, pp);
     EXPECT_EQ(plan[11], 3);
-    EXPECT_EQ(plan[10], 1);
-    EXPECT_EQ(plan[1], 0);  // the goalie keeps the default
-    for (int unum = 2; unum <= 9; ++unum)
+    for (int unum = 1; unum <= 10; ++unum)
         EXPECT_EQ(plan[static_cast<std::size_t>(unum)], 0) << unum;
 }
 
@@ -45,8 +62,36 @@ TEST(SampleCoach, PtMaxAllowsATypeTwice) {
     rates[4] = 0.0068;  // only type 5 beats the default
     const auto plan = SampleCoach::assignTypes(typesWithRates(sp, rates), sp, pp);
     EXPECT_EQ(plan[11], 5);
-    EXPECT_EQ(plan[10], 5);
-    EXPECT_EQ(plan[9], 0);
+    EXPECT_EQ(plan[2], 5);
+    EXPECT_EQ(plan[3], 0);  // the default's second place (the goalie has the first)
+    EXPECT_EQ(plan[10], 1);
+}
+
+TEST(SampleCoach, TypeChangesGoInAnOrderTheServerAccepts) {
+    PlayerParam pp;  // pt_max 1
+    // As the server hands them out: player u wears type u - 1.
+    std::array<int, 12> current{};
+    for (int u = 1; u <= 11; ++u) current[static_cast<std::size_t>(u)] = u - 1;
+    std::array<int, 12> plan = current;
+    plan[2] = 3;  // 2 and 4 want each other's types: a ring
+    plan[4] = 1;
+    plan[5] = 9;  // 5 wants 10's type, 10 a new one
+    plan[10] = 15;
+    plan[11] = 6;  // 11 wants 7's, 7 wants 11's: another ring
+    plan[7] = 10;
+    const auto changes = SampleCoach::typeChanges(current, plan, 18, pp);
+    // Replayed under the server's rule: a type nobody else wears, each time.
+    std::array<int, 12> now = current;
+    for (const auto& [unum, type] : changes) {
+        for (int u = 1; u <= 11; ++u) {
+            if (u == unum) continue;
+            EXPECT_NE(now[static_cast<std::size_t>(u)], type) << unum << "->" << type;
+        }
+        now[static_cast<std::size_t>(unum)] = type;
+    }
+    EXPECT_EQ(now, plan);
+    EXPECT_LE(changes.size(), 8u);  // six changes and a parking for each ring
+    EXPECT_TRUE(SampleCoach::typeChanges(plan, plan, 18, pp).empty());
 }
 
 }  // namespace
