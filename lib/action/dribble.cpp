@@ -41,7 +41,7 @@ std::optional<DribblePlan> Dribble::plan(const ActionContext& ctx) const {
     const double rate = ctx.kickRate();
     const double dist_target = self1.dist(target);
     const double collide = pm.size() + bm.size() + 0.05;
-    for (int n = kMaxDashes; n >= 1; --n) {
+    for (int n = max_dashes; n >= 1; --n) {
         // Self: the kick cycle (no dash), then n dashes.
         std::vector<Vector2D> self_path{s0.pos};
         PlayerState s = pm.idle(s0);

@@ -35,6 +35,9 @@ struct Dribble {
     double dash_power = 100.0;
     double front = 0.6;  // how far ahead of the body the ball is met
     double dir_tolerance = 12.0;
+    // The longest run after one kick: kMaxDashes for a dribble, more for a self pass (the
+    // ball kicked well ahead into space).
+    int max_dashes = kMaxDashes;
 
     // What to do with the ball kickable now; nullopt if not kickable.
     std::optional<DribblePlan> plan(const ActionContext& ctx) const;

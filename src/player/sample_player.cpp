@@ -212,10 +212,13 @@ bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands, int 
                 set_play ? 1 : std::min(max_kicks, a.kind == chain::Kind::Shoot ? 2 : 3);
             return kick.execute(world(), commands);
         }
-        case chain::Kind::Dribble: {
+        case chain::Kind::Dribble:
+        case chain::Kind::SelfPass: {
             Dribble d;
             d.table = &kickTable();
             d.target = a.target;
+            // A self pass runs as far as the planner saw (a cycle to kick, then the dashes).
+            if (a.kind == chain::Kind::SelfPass) d.max_dashes = std::max(d.max_dashes, a.duration);
             return d.execute(world(), commands);
         }
         case chain::Kind::Hold: {
@@ -239,7 +242,7 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     // A dribble is kept for its turn and kick too: planned afresh each cycle, it flips between
     // directions (each needing a turn first) and the ball never moves; unless pressed (then
     // the search decides) or there already.
-    const bool dribble_done = committed_ && committed_->action.kind == chain::Kind::Dribble &&
+    const bool dribble_done = committed_ && chain::keepsBall(committed_->action.kind) &&
                               (chain::oneKickPressed(world()) ||
                                committed_->action.target.dist(world().ball().pos) < 1.5);
     if (committed_ && !dribble_done && committed_->cycle + 1 == game().time.cycle &&
@@ -320,7 +323,7 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
             const bool kick =
                 first.kind == chain::Kind::Pass || first.kind == chain::Kind::LeadPass ||
                 first.kind == chain::Kind::ThroughPass || first.kind == chain::Kind::Shoot;
-            if ((kick || first.kind == chain::Kind::Dribble) && !set_play)
+            if ((kick || chain::keepsBall(first.kind)) && !set_play)
                 committed_ = Commitment{first, game().time.cycle, 2};
             if (first.to != 0 && first.to != game().unum) {
                 announced_pass_ = comm::PassItem{first.to, first.target};

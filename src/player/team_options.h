@@ -12,7 +12,7 @@ namespace ss2d {
 // search's depth, budget and generators, and the team talk.
 struct TeamOptions {
     chain::ChainSearch::Options chain;
-    std::vector<std::string> generators = chain::generatorNames();
+    std::vector<std::string> generators = chain::defaultGeneratorNames();
     // Team talk (SamplePlayer::say): "ball", only the player at the ball speaks (the ball, his
     // passes); "share", also everyone's sight of the players, time-shared with the ball.
     std::string talk = "ball";

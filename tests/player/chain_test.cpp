@@ -1,6 +1,7 @@
 // The chain-action planner on hand-built states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "../action/test_world.h"
@@ -169,6 +170,34 @@ TEST(DribbleGenerator, ThreeMetresAnyWaySixOnlyStraightOn) {
         }
     }
     EXPECT_EQ(six, 1);
+}
+
+TEST(SelfPassGenerator, StraightOnIntoOpenSpaceAndNoOpponentGetsToTheBallFirst) {
+    Fixture f;
+    State s = f.holding(0.0, 0.0);
+    s.ours[0].body = 20.0;
+    const auto open = run<SelfPassGenerator>(s, f.ctx);
+    ASSERT_EQ(open.size(), 9u);  // 10, 20 and 30 degrees; 8, 12 and 16 dashes
+    for (const auto& c : open) {
+        const double len = s.ball.dist(c.action.target);
+        const double dir = (c.action.target - s.ball).th().degree();
+        EXPECT_LE(std::fabs(dir - 20.0), 10.0 + 1e-9) << "a self pass that turns first";
+        EXPECT_LE(c.action.first_speed, 2.7);
+        // A cycle to kick, then the dashes of his run, the ball met just ahead of him.
+        EXPECT_NEAR(f.ctx.ball().distanceAfter(c.action.first_speed, c.action.duration), len, 1e-6);
+        EXPECT_NEAR(f.ctx.dashDistance(s.ours[0], c.action.duration - 1) + 0.6, len, 1e-6);
+        EXPECT_EQ(c.result.holder, 7);
+        EXPECT_EQ(c.result.ball, c.action.target);
+    }
+    // An opponent 14 m up the line of his run: only the shortest runs stay, on the side away.
+    s.theirs.push_back(f.opp(4, 13.0, 5.0));
+    const auto blocked = run<SelfPassGenerator>(s, f.ctx);
+    EXPECT_LT(blocked.size(), open.size());
+    for (const auto& c : blocked) EXPECT_GE(c.action.safety_margin, 2);
+    // Facing sideways, or back: no self pass.
+    s.theirs.clear();
+    s.ours[0].body = 90.0;
+    EXPECT_TRUE(run<SelfPassGenerator>(s, f.ctx).empty());
 }
 
 TEST(PassGenerator, NoLongPassDownALaneNobodyHasLookedAtLately) {
@@ -510,7 +539,14 @@ TEST(Generators, TheRegistryBuildsByNameAndNamesTheUnknownOne) {
     EXPECT_STREQ((*g)[1]->name(), "shoot");
     EXPECT_FALSE(makeGenerators({"pass", "lob"}, &unknown));
     EXPECT_EQ(unknown, "lob");
-    EXPECT_EQ(defaultGenerators().size(), generatorNames().size());
+    // The self pass is registered but asked for by name; the rest run by default.
+    const auto all = generatorNames();
+    const auto defaults = defaultGeneratorNames();
+    EXPECT_EQ(std::count(all.begin(), all.end(), "self_pass"), 1);
+    EXPECT_EQ(std::count(defaults.begin(), defaults.end(), "self_pass"), 0);
+    EXPECT_EQ(defaults.size(), all.size() - 1);
+    EXPECT_EQ(defaultGenerators().size(), defaults.size());
+    ASSERT_TRUE(makeGenerators({"self_pass"}, &unknown));
 }
 
 TEST(RootState, APlayerOfUnknownTeamNearTheBallIsPlannedAgainst) {

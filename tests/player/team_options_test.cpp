@@ -28,7 +28,7 @@ TEST(TeamOptions, DefaultsAreValidAndBuildTheDefaultSearch) {
     ASSERT_TRUE(parse(t, {}));
     std::string error;
     EXPECT_TRUE(t.validate(&error)) << error;
-    EXPECT_EQ(t.generators, chain::generatorNames());
+    EXPECT_EQ(t.generators, chain::defaultGeneratorNames());
     EXPECT_EQ(t.chain.max_depth, 3);
     EXPECT_EQ(t.talk, "ball");
 }

@@ -39,6 +39,12 @@ constexpr double kBlindLaneMinPass = 6.0;
 constexpr double kBlindLaneMaxPass = 10.0;
 constexpr int kBlindLanePenalty = 2;
 constexpr double kReportAheadX = 5.0;  // PassReport's "upfield of the ball"
+// Self passes: the holder's dashes after the kick (the run's length), how far ahead of him
+// the ball is met (the dribble skill's), and the cycles every opponent must be later.
+constexpr std::array<int, 3> kSelfPassDashes = {8, 12, 16};
+constexpr double kSelfPassFront = 0.6;
+constexpr int kSelfPassMargin = 2;
+constexpr double kSelfPassMaxAngle = 60.0;  // from straight upfield
 
 bool inField(const Vector2D& p, double margin = 1.0) {
     return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH - margin &&
@@ -69,6 +75,8 @@ std::string kindName(Kind k) {
             return "through_pass";
         case Kind::Dribble:
             return "dribble";
+        case Kind::SelfPass:
+            return "self_pass";
         case Kind::Shoot:
             return "shoot";
         case Kind::Hold:
@@ -113,6 +121,16 @@ int Context::reachCycles(const Player& p, const Vector2D& target) const {
     const int dashes = dashTable(*p.type).cyclesToCover(dist);
     if (dashes == DashDistanceTable::kNever) return kNever;
     return dashes + (dist > 1.0 ? 1 : 0);  // most of the time one turn first
+}
+
+int Context::dashesToCover(const Player& p, double dist) const {
+    if (!p.type) return kNever;
+    const int dashes = dashTable(*p.type).cyclesToCover(dist);
+    return dashes == DashDistanceTable::kNever ? kNever : dashes;
+}
+
+double Context::dashDistance(const Player& p, int dashes) const {
+    return p.type ? dashTable(*p.type).distanceAfter(dashes) : 0.0;
 }
 
 bool Context::reachesWithin(const Player& p, const Vector2D& target, int cycles) const {
@@ -328,6 +346,64 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
     }
 }
 
+void SelfPassGenerator::generate(const State& s, const Context& ctx,
+                                 std::vector<Candidate>& out) const {
+    const Player* me = s.teammate(s.holder);
+    if (!me || !me->type || !me->body) return;
+    const BallModel& ball = ctx.ball();
+    // Straight on only: a turn first costs the cycles a run needs (one just received faces
+    // the ball, and turning round takes two or three cycles, the ball stopped meanwhile).
+    for (double diff : {-10.0, 0.0, 10.0}) {
+        const double ang = AngleDeg::normalize(*me->body + diff);
+        if (std::fabs(ang) > kSelfPassMaxAngle) continue;
+        // Down a lane nobody has looked at lately stands, as often as not, a man we do not know.
+        if (s.time == 0 && s.view_known && s.dir_unseen.meanAround(ang, 15.0) >= kBlindLaneCycles)
+            continue;
+        const Vector2D dir = Vector2D::polar2vector(1.0, AngleDeg(ang));
+        for (int dashes : kSelfPassDashes) {
+            // The kick cycle, then the dashes: the ball travels dashes + 1 cycles to meet him.
+            const int travel = dashes + 1;
+            const double len = ctx.dashDistance(*me, dashes) + kSelfPassFront;
+            const Vector2D target = s.ball + dir * len;
+            if (!inField(target, 3.0)) break;  // longer runs only get further out
+            const auto v0 = ball.firstSpeedFor(len, travel);
+            if (!v0 || *v0 > kMaxKickSpeed) continue;
+            if ((s.one_kick || s.kick_speed_known) &&
+                *v0 > kOneKickShare * s.oneKickSpeedToward(target)) {
+                continue;  // one kick must do it: a second would leave him standing
+            }
+            // Every opponent later than the ball at every point of its way, by the margin.
+            const std::vector<Vector2D> path = ctx.ballPath(s.ball, dir, len, *v0, travel);
+            int margin = kNever;
+            for (const Player& o : s.theirs) {
+                const double along = std::clamp((o.pos - s.ball).innerProduct(dir), 0.0, len);
+                const double off = (s.ball + dir * along).dist(o.pos);
+                if (off > (travel + kSelfPassMargin) * 1.05 + 3.0) continue;
+                for (int k = 1; k <= travel && margin >= kSelfPassMargin; ++k) {
+                    const int reach = ctx.reachCycles(o, path[static_cast<std::size_t>(k - 1)]);
+                    margin = std::min(margin, reach - o.staleCredit() - k);
+                }
+                if (margin < kSelfPassMargin) break;
+            }
+            if (margin < kSelfPassMargin) continue;
+            Candidate c;
+            c.action = {Kind::SelfPass, s.holder, s.holder, target, *v0, travel, margin};
+            c.result = s;
+            c.result.ball = target;
+            c.result.time = s.time + travel;
+            for (Player& p : c.result.ours) {
+                if (p.unum == s.holder) {
+                    p.pos = target - dir * kSelfPassFront;
+                    p.body = ang;
+                    p.vel = Vector2D(0.0, 0.0);
+                }
+            }
+            c.result.theirs = advanceOpponents(s.theirs, target, travel);
+            out.push_back(std::move(c));
+        }
+    }
+}
+
 double shotChance(int goalie_lead) {
     if (goalie_lead < kShotMinGoalieLead) return 0.0;
     if (goalie_lead > 0) return kShotChanceClear;
@@ -418,6 +494,7 @@ namespace {
 std::unique_ptr<Generator> makeGenerator(const std::string& name) {
     if (name == "pass") return std::make_unique<PassGenerator>();
     if (name == "dribble") return std::make_unique<DribbleGenerator>();
+    if (name == "self_pass") return std::make_unique<SelfPassGenerator>();
     if (name == "shoot") return std::make_unique<ShootGenerator>();
     if (name == "hold") return std::make_unique<HoldGenerator>();
     if (name == "clear") return std::make_unique<ClearGenerator>();
@@ -426,6 +503,12 @@ std::unique_ptr<Generator> makeGenerator(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> generatorNames() {
+    return {"pass", "dribble", "self_pass", "shoot", "hold", "clear"};
+}
+
+std::vector<std::string> defaultGeneratorNames() {
+    // Not the self pass: against helios-base it changed nothing (19 games, 1.84 goals against
+    // a game, 1.80 without), and it is chosen about a dozen times a game.
     return {"pass", "dribble", "shoot", "hold", "clear"};
 }
 
@@ -444,7 +527,7 @@ std::optional<std::vector<std::unique_ptr<Generator>>> makeGenerators(
 }
 
 std::vector<std::unique_ptr<Generator>> defaultGenerators() {
-    return std::move(*makeGenerators(generatorNames(), nullptr));
+    return std::move(*makeGenerators(defaultGeneratorNames(), nullptr));
 }
 
 }  // namespace ss2d::chain

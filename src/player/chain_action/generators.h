@@ -37,6 +37,10 @@ class Context {
     // Cycles for `p` to get within his kickable area of `target` (dash table, one turn when
     // far); staleness credited to opponents by the caller.
     int reachCycles(const Player& p, const Vector2D& target) const;
+    // Dashes for `p`, from a standstill, to cover `dist` straight ahead; and the distance
+    // `dashes` of them cover (his dash table).
+    int dashesToCover(const Player& p, double dist) const;
+    double dashDistance(const Player& p, int dashes) const;
     // reachCycles(p, target) <= cycles, in constant time (no dash-table search).
     bool reachesWithin(const Player& p, const Vector2D& target, int cycles) const;
     // Cycles for a teammate to be at `target` ready to receive: a cycle to react (he learns of
@@ -128,6 +132,17 @@ class DribbleGenerator final : public Generator {
 // (< 0: before it); 0 when there is no shot to take.
 double shotChance(int goalie_lead);
 
+// Self passes: the holder kicks the ball 8-20 m ahead into open space and runs onto it, the
+// way a winger carries it up the flank (a dribble is a few metres at a time). Within 60
+// degrees of straight upfield, the ball meeting him just ahead of his full-speed run, and
+// only where no opponent gets to any point of its way until kSelfPassMargin cycles after the
+// ball: a ball that far from its owner belongs to whoever reaches it.
+class SelfPassGenerator final : public Generator {
+  public:
+    const char* name() const override { return "self_pass"; }
+    void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
+};
+
 // Shots at points along the goal line between the posts, at full speed, that no field player
 // of theirs reaches before the ball crosses the line; they react a cycle after the kick. The
 // goalie's lead at the ball's path gives the shot's chance (Action::success, shotChance()):
@@ -153,8 +168,10 @@ class ClearGenerator final : public Generator {
 };
 
 std::vector<std::unique_ptr<Generator>> defaultGenerators();
-// The names of the registered generators, in the default order ("pass", "dribble", ...).
+// The names of the registered generators ("pass", "dribble", ...), and of those the search
+// runs by default (defaultGenerators(); the self pass is asked for by name).
 std::vector<std::string> generatorNames();
+std::vector<std::string> defaultGeneratorNames();
 // Generators by name; nullopt (and the offending name in *unknown) for a name not registered.
 std::optional<std::vector<std::unique_ptr<Generator>>> makeGenerators(
     const std::vector<std::string>& names, std::string* unknown);
