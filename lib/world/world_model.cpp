@@ -658,6 +658,7 @@ const InterceptResult* WorldModel::fastestOpponent() const {
 
 void WorldModel::updateLines() {
     ++generation_;
+    applyTeammateTypes();  // a track may have been given his number since
     std::vector<double> opp_x, our_x;
     for (const PlayerObject& p : players_) {
         if (p.pos_count > 30) continue;
@@ -718,10 +719,18 @@ double WorldModel::teammateStamina(int unum) const {
 }
 
 void WorldModel::onChangePlayerType(const ChangePlayerTypeMessage& m) {
-    if (!m.type) return;
+    // With a type it is one of ours (an opponent's change names no type).
+    if (!m.type || m.unum < 1 || m.unum > 11) return;
     if (m.unum == self_.unum) self_.type = *m.type;
+    teammate_types_[static_cast<std::size_t>(m.unum)] = *m.type;
+    applyTeammateTypes();
+}
+
+void WorldModel::applyTeammateTypes() {
     for (PlayerObject& p : players_) {
-        if (p.side == self_.side && p.unum == m.unum) p.type = *m.type;
+        if (p.side != self_.side || p.unum < 1 || p.unum > 11) continue;
+        const int t = teammate_types_[static_cast<std::size_t>(p.unum)];
+        if (t >= 0) p.type = t;
     }
 }
 

@@ -185,6 +185,7 @@ class WorldModel {
     void updatePlayersFromSight(const SeeMessage& m);
     void removeGhosts(const SeeMessage& m);
     void updateLines();
+    void applyTeammateTypes();
     void stepPlayers();
     static void stepUnseen(PlayerObject& p, double decay);
     // Fullstate Seen/Shared: `who` is within our view (or, teammates_too, a teammate's).
@@ -231,6 +232,9 @@ class WorldModel {
     std::optional<HeardPass> heard_pass_;
     std::array<double, 12> teammate_stamina_{-1.0, -1.0, -1.0, -1.0, -1.0, -1.0,
                                              -1.0, -1.0, -1.0, -1.0, -1.0, -1.0};  // by unum
+    // Our players' types by unum (change_player_type), -1 unknown: the message comes once,
+    // often before we have a track of him, and a track lost and found again starts blank.
+    std::array<int, 12> teammate_types_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
 };
 
 }  // namespace ss2d

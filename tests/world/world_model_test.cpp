@@ -31,6 +31,26 @@ TEST(WorldModel, GameStateAndOurFrameFromTheMessages) {
     EXPECT_EQ(w.game().our_score, 1);
 }
 
+TEST(WorldModel, ATeammatesTypeAnnouncedBeforeWeSawHimIsHisWhenWeDo) {
+    // The server announces each of our players' types once (at connect, or the coach's
+    // change), usually before we have a track of him; a track found later must still get it.
+    WorldModel w;
+    w.configure("Ours", false, false);
+    feed(w, "(init l 5 before_kick_off)");
+    feed(w, "(change_player_type 7 3)");
+    feed(w, "(change_player_type 9)");  // an opponent's: no type
+    feed(w, senseBody(1));
+    feed(w, "(see 1 ((p \"Ours\" 7) 10 0) ((p \"Theirs\" 9) 12 20))");
+    int mates = 0;
+    for (const PlayerObject* p : w.teammates()) {
+        ++mates;
+        EXPECT_EQ(p->unum, 7);
+        EXPECT_EQ(p->type, 3);
+    }
+    EXPECT_EQ(mates, 1);
+    for (const PlayerObject* p : w.opponents()) EXPECT_EQ(p->type, -1);
+}
+
 TEST(WorldModel, ASeeBeforeItsSenseBodyStepsTheWorldOnlyOnce) {
     WorldModel w;
     w.configure("Ours", false, false);
