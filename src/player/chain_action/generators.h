@@ -132,11 +132,12 @@ class DribbleGenerator final : public Generator {
 // (< 0: before it); 0 when there is no shot to take.
 double shotChance(int goalie_lead);
 
-// Self passes: the holder kicks the ball 8-20 m ahead into open space and runs onto it, the
-// way a winger carries it up the flank (a dribble is a few metres at a time). Within 60
-// degrees of straight upfield, the ball meeting him just ahead of his full-speed run, and
-// only where no opponent gets to any point of its way until kSelfPassMargin cycles after the
-// ball: a ball that far from its owner belongs to whoever reaches it.
+// Self passes: the holder kicks the ball about 8-16 m ahead into open space and runs onto it,
+// the way a winger carries it up the flank (a dribble is a few metres at a time). Straight on
+// (within 10 degrees of his body) and within 60 degrees of straight upfield, the ball meeting
+// him just ahead of his full-speed run, and only where no opponent gets to any point of its
+// way until kSelfPassMargin cycles after the ball: a ball that far from its owner belongs to
+// whoever reaches it. Registered, not a default generator (defaultGeneratorNames()).
 class SelfPassGenerator final : public Generator {
   public:
     const char* name() const override { return "self_pass"; }
