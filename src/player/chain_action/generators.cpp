@@ -123,12 +123,6 @@ int Context::reachCycles(const Player& p, const Vector2D& target) const {
     return dashes + (dist > 1.0 ? 1 : 0);  // most of the time one turn first
 }
 
-int Context::dashesToCover(const Player& p, double dist) const {
-    if (!p.type) return kNever;
-    const int dashes = dashTable(*p.type).cyclesToCover(dist);
-    return dashes == DashDistanceTable::kNever ? kNever : dashes;
-}
-
 double Context::dashDistance(const Player& p, int dashes) const {
     return p.type ? dashTable(*p.type).distanceAfter(dashes) : 0.0;
 }
@@ -372,22 +366,13 @@ void SelfPassGenerator::generate(const State& s, const Context& ctx,
                 *v0 > kOneKickShare * s.oneKickSpeedToward(target)) {
                 continue;  // one kick must do it: a second would leave him standing
             }
-            // Every opponent later than the ball at every point of its way, by the margin.
-            const std::vector<Vector2D> path = ctx.ballPath(s.ball, dir, len, *v0, travel);
-            int margin = kNever;
-            for (const Player& o : s.theirs) {
-                const double along = std::clamp((o.pos - s.ball).innerProduct(dir), 0.0, len);
-                const double off = (s.ball + dir * along).dist(o.pos);
-                if (off > (travel + kSelfPassMargin) * 1.05 + 3.0) continue;
-                for (int k = 1; k <= travel && margin >= kSelfPassMargin; ++k) {
-                    const int reach = ctx.reachCycles(o, path[static_cast<std::size_t>(k - 1)]);
-                    margin = std::min(margin, reach - o.staleCredit() - k);
-                }
-                if (margin < kSelfPassMargin) break;
-            }
-            if (margin < kSelfPassMargin) continue;
+            // Every opponent later than the ball at every point of its way, by the margin:
+            // opponentReach() giving them kSelfPassMargin - 1 cycles more finds none.
+            if (ctx.opponentReach(s, s.ball, target, *v0, travel, kSelfPassMargin - 1) <= travel)
+                continue;
             Candidate c;
-            c.action = {Kind::SelfPass, s.holder, s.holder, target, *v0, travel, margin};
+            // The margin is at least kSelfPassMargin; the search needs no more.
+            c.action = {Kind::SelfPass, s.holder, s.holder, target, *v0, travel, kSelfPassMargin};
             c.result = s;
             c.result.ball = target;
             c.result.time = s.time + travel;

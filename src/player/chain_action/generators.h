@@ -37,9 +37,7 @@ class Context {
     // Cycles for `p` to get within his kickable area of `target` (dash table, one turn when
     // far); staleness credited to opponents by the caller.
     int reachCycles(const Player& p, const Vector2D& target) const;
-    // Dashes for `p`, from a standstill, to cover `dist` straight ahead; and the distance
-    // `dashes` of them cover (his dash table).
-    int dashesToCover(const Player& p, double dist) const;
+    // The distance `p` covers in `dashes` dashes from a standstill (his dash table).
     double dashDistance(const Player& p, int dashes) const;
     // reachCycles(p, target) <= cycles, in constant time (no dash-table search).
     bool reachesWithin(const Player& p, const Vector2D& target, int cycles) const;
