@@ -11,6 +11,14 @@
 
 namespace ss2d {
 
+namespace {
+// Whether one more player may wear type `id` when `wearing` already do (or have used it): the
+// server's pt_max, which the default type escapes only with allow_mult_default_type.
+bool typeHasRoom(int id, int wearing, const PlayerParam& pp) {
+    return (id == 0 && pp.allow_mult_default_type) || wearing < pp.pt_max;
+}
+}  // namespace
+
 std::array<int, 12> SampleCoach::assignTypes(const PlayerTypes& types, const ServerParam& sp,
                                              const PlayerParam& pp) {
     std::array<int, 12> out{};
@@ -28,12 +36,9 @@ std::array<int, 12> SampleCoach::assignTypes(const PlayerTypes& types, const Ser
     std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) { return score(a) > score(b); });
     std::map<int, int> used;
     used[0] = 1;  // the goalie keeps the default type
-    auto room = [&](int id) {
-        return (id == 0 && pp.allow_mult_default_type) || used[id] < pp.pt_max;
-    };
     for (int unum : kPriority) {
         for (int id : ids) {
-            if (score(id) < 0.0 || !room(id)) continue;
+            if (score(id) < 0.0 || !typeHasRoom(id, used[id], pp)) continue;
             out[static_cast<std::size_t>(unum)] = id;
             ++used[id];
             break;
@@ -50,9 +55,7 @@ std::vector<std::pair<int, int>> SampleCoach::typeChanges(std::array<int, 12> cu
     // want each other's types is broken by parking one of them on a type nobody wants.
     std::map<int, int> held;
     for (int u = 1; u <= 11; ++u) ++held[current[static_cast<std::size_t>(u)]];
-    auto room = [&](int id) {
-        return (id == 0 && pp.allow_mult_default_type) || held[id] < pp.pt_max;
-    };
+    auto room = [&](int id) { return typeHasRoom(id, held[id], pp); };
     auto move = [&](int u, int id, std::vector<std::pair<int, int>>& out) {
         int& now = current[static_cast<std::size_t>(u)];
         --held[now];
@@ -106,9 +109,8 @@ std::optional<SampleCoach::Substitute> SampleCoach::chooseSubstitute(
     }
     if (tired == 0) return std::nullopt;
     auto usedUp = [&](int type) {
-        if (type == 0 && g.player_param.allow_mult_default_type) return false;
         return type < 0 || type >= static_cast<int>(type_uses.size()) ||
-               type_uses[static_cast<std::size_t>(type)] >= g.player_param.pt_max;
+               !typeHasRoom(type, type_uses[static_cast<std::size_t>(type)], g.player_param);
     };
     const int own = world.teammate(tired).type;
     if (!usedUp(own)) return Substitute{tired, own};
@@ -172,10 +174,14 @@ void SampleCoach::decide(std::vector<std::string>& commands) {
     }
     // Once the whole team is on the field: a player who connects later takes the lowest type
     // left, whatever was planned for him.
-    bool all_here = true;
-    for (int unum = 1; unum <= 11; ++unum) all_here = all_here && world().teammate(unum).seen;
+    auto allHere = [&] {
+        for (int unum = 1; unum <= 11; ++unum) {
+            if (!world().teammate(unum).seen) return false;
+        }
+        return true;
+    };
     if (!types_assigned_ && g.mode == PlayMode::BeforeKickOff && g.player_types.received(1) &&
-        all_here) {
+        allHere()) {
         std::array<int, 12> current{};
         for (int unum = 1; unum <= 11; ++unum)
             current[static_cast<std::size_t>(unum)] = world().teammate(unum).type;
