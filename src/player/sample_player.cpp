@@ -200,6 +200,7 @@ bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands, int 
         case chain::Kind::Pass:
         case chain::Kind::LeadPass:
         case chain::Kind::ThroughPass:
+        case chain::Kind::Cross:
         case chain::Kind::Shoot: {
             SmartKick kick;
             kick.table = &kickTable();
@@ -320,9 +321,10 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
         if (!risky && !stays_in_area && execute(first, commands)) {
             if (set_play) set_play_kick_cycle_ = game().time.cycle;
             noteHold(first.kind == chain::Kind::Hold);
-            const bool kick =
-                first.kind == chain::Kind::Pass || first.kind == chain::Kind::LeadPass ||
-                first.kind == chain::Kind::ThroughPass || first.kind == chain::Kind::Shoot;
+            const bool kick = first.kind == chain::Kind::Pass ||
+                              first.kind == chain::Kind::LeadPass ||
+                              first.kind == chain::Kind::ThroughPass ||
+                              first.kind == chain::Kind::Cross || first.kind == chain::Kind::Shoot;
             if ((kick || chain::keepsBall(first.kind)) && !set_play)
                 committed_ = Commitment{first, game().time.cycle, 2};
             if (first.to != 0 && first.to != game().unum) {

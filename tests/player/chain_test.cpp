@@ -238,6 +238,41 @@ double bestChance(const std::vector<Candidate>& shots, double min_abs_y, double 
     return best;
 }
 
+TEST(CrossGenerator, AMarkedForwardMeetsTheCrossBeforeHisMarkerButGetsNoPass) {
+    Fixture f;
+    // From the right byline, our forward near the penalty spot with his marker two metres
+    // behind him (the far side from the ball): a pass that stops at his feet lets the marker
+    // in, a firm cross is his first.
+    State s = f.holding(48.0, 20.0);
+    s.offside_x = 50.0;
+    s.ours.push_back(f.mate(9, 42.0, 6.0));
+    s.theirs.push_back(f.opp(4, 40.5, 4.5));
+    s.theirs.push_back(f.opp(1, 51.0, 0.0, true));
+    for (const auto& c : run<PassGenerator>(s, f.ctx)) {
+        EXPECT_NE(c.action.to, 9) << "a pass with his marker as near to its end";
+    }
+    const auto crosses = run<CrossGenerator>(s, f.ctx);
+    ASSERT_FALSE(crosses.empty());
+    for (const auto& c : crosses) {
+        EXPECT_EQ(c.action.kind, Kind::Cross);
+        EXPECT_EQ(c.result.holder, 9);
+        // He meets it where he can be: the ball's point after the planned cycles, near him.
+        const int k = c.action.duration - 1;
+        const Vector2D dir = (c.action.target - s.ball) / c.action.target.dist(s.ball);
+        const Vector2D at = s.ball + dir * f.ctx.ball().distanceAfter(c.action.first_speed, k);
+        EXPECT_NEAR(at.dist(c.result.ball), 0.0, 1e-6);
+        EXPECT_LT(c.result.ball.dist({42.0, 6.0}), 6.0);
+        EXPECT_GE(c.action.safety_margin, 1);
+    }
+    // Nor from midfield, nor with the marker on the ball's way to him.
+    State mid = s;
+    mid.ball = {10.0, 20.0};
+    EXPECT_TRUE(run<CrossGenerator>(mid, f.ctx).empty());
+    State cut = s;
+    cut.theirs[0].pos = (s.ball + Vector2D(42.0, 6.0)) * 0.5;
+    EXPECT_TRUE(run<CrossGenerator>(cut, f.ctx).empty()) << "through his marker";
+}
+
 TEST(ShootGenerator, AnEmptyGoalIsAClearChanceAndAGoalieLowersTheShotsHeReaches) {
     Fixture f;
     State s = f.holding(38.0, 0.0);
@@ -539,14 +574,17 @@ TEST(Generators, TheRegistryBuildsByNameAndNamesTheUnknownOne) {
     EXPECT_STREQ((*g)[1]->name(), "shoot");
     EXPECT_FALSE(makeGenerators({"pass", "lob"}, &unknown));
     EXPECT_EQ(unknown, "lob");
-    // The self pass is registered but asked for by name; the rest run by default.
+    // The self pass and the cross are registered but asked for by name; the rest run by
+    // default.
     const auto all = generatorNames();
     const auto defaults = defaultGeneratorNames();
-    EXPECT_EQ(std::count(all.begin(), all.end(), "self_pass"), 1);
-    EXPECT_EQ(std::count(defaults.begin(), defaults.end(), "self_pass"), 0);
-    EXPECT_EQ(defaults.size(), all.size() - 1);
+    for (const char* by_name : {"self_pass", "cross"}) {
+        EXPECT_EQ(std::count(all.begin(), all.end(), by_name), 1) << by_name;
+        EXPECT_EQ(std::count(defaults.begin(), defaults.end(), by_name), 0) << by_name;
+        ASSERT_TRUE(makeGenerators({by_name}, &unknown)) << by_name;
+    }
+    EXPECT_EQ(defaults.size(), all.size() - 2);
     EXPECT_EQ(defaultGenerators().size(), defaults.size());
-    ASSERT_TRUE(makeGenerators({"self_pass"}, &unknown));
 }
 
 TEST(RootState, APlayerOfUnknownTeamNearTheBallIsPlannedAgainst) {

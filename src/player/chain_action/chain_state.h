@@ -71,7 +71,7 @@ struct State {
     }
 };
 
-enum class Kind { Pass, LeadPass, ThroughPass, Dribble, SelfPass, Shoot, Hold, Clear };
+enum class Kind { Pass, LeadPass, ThroughPass, Cross, Dribble, SelfPass, Shoot, Hold, Clear };
 // A dribble or a self pass: the holder keeps the ball, kicking it ahead and running after it.
 inline bool keepsBall(Kind k) {
     return k == Kind::Dribble || k == Kind::SelfPass;

@@ -45,6 +45,18 @@ constexpr std::array<int, 3> kSelfPassDashes = {8, 12, 16};
 constexpr double kSelfPassFront = 0.6;
 constexpr int kSelfPassMargin = 2;
 constexpr double kSelfPassMaxAngle = 60.0;  // from straight upfield
+// Crosses: from this far up, to a teammate within kCrossReceiverRange of their goal, aimed at
+// him or kCrossStep from him, at these first speeds (fastest first); its way checked
+// kCrossOverrun beyond the aim for up to kCrossMaxCycles; he gets there kCrossMargin cycles
+// before any opponent.
+constexpr double kCrossFromX = 30.0;
+constexpr double kCrossReceiverRange = 25.0;
+constexpr double kCrossStep = 3.0;
+constexpr double kCrossMinLength = 5.0;
+constexpr std::array<double, 3> kCrossSpeeds = {2.7, 2.3, 1.9};
+constexpr double kCrossOverrun = 5.0;
+constexpr int kCrossMaxCycles = 15;
+constexpr int kCrossMargin = 1;
 
 bool inField(const Vector2D& p, double margin = 1.0) {
     return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH - margin &&
@@ -73,6 +85,8 @@ std::string kindName(Kind k) {
             return "lead_pass";
         case Kind::ThroughPass:
             return "through_pass";
+        case Kind::Cross:
+            return "cross";
         case Kind::Dribble:
             return "dribble";
         case Kind::SelfPass:
@@ -389,6 +403,62 @@ void SelfPassGenerator::generate(const State& s, const Context& ctx,
     }
 }
 
+void CrossGenerator::generate(const State& s, const Context& ctx,
+                              std::vector<Candidate>& out) const {
+    if (s.ball.x < kCrossFromX) return;
+    const BallModel& ball = ctx.ball();
+    const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
+    for (const Player& r : s.ours) {
+        if (r.unum == s.holder || r.goalie || r.pos_count > 5) continue;
+        if (r.pos.x > s.offside_x && r.pos.x > s.ball.x) continue;  // offside
+        if (r.pos.dist(goal) > kCrossReceiverRange) continue;
+        // At him, or a step toward the goal or back toward the ball.
+        const Vector2D to_goal = (goal - r.pos).setLength(kCrossStep);
+        const Vector2D to_ball = (s.ball - r.pos).setLength(kCrossStep);
+        for (const Vector2D& aim : {r.pos, r.pos + to_goal, r.pos + to_ball}) {
+            if (!inField(aim, 1.0)) continue;
+            const double dist = s.ball.dist(aim);
+            if (dist < kCrossMinLength) continue;
+            const Vector2D dir = (aim - s.ball) / dist;
+            for (double v0 : kCrossSpeeds) {
+                const bool two_kicks = (s.one_kick || s.kick_speed_known) &&
+                                       v0 > kOneKickShare * s.oneKickSpeedToward(aim);
+                if (s.one_kick && two_kicks) continue;
+                const int delay = two_kicks ? 1 : 0;
+                // Its way runs on past the aim: he may meet it a little beyond.
+                const Vector2D end = s.ball + dir * (dist + kCrossOverrun);
+                const int steps =
+                    std::min(kCrossMaxCycles, ball.cyclesToTravel(v0, dist + kCrossOverrun));
+                if (steps <= 0) continue;
+                const std::vector<Vector2D> path =
+                    ctx.ballPath(s.ball, dir, dist + kCrossOverrun, v0, steps);
+                const int opp = ctx.opponentReach(s, s.ball, end, v0, steps, delay);
+                const int recv = ctx.pathReach(r, path, std::min(opp, steps + 1), 1 - delay, 0);
+                if (recv > steps || recv + kCrossMargin > opp) continue;
+                const Vector2D meet = path[static_cast<std::size_t>(recv - 1)];
+                if (!inField(meet, 1.0)) continue;
+                const int cycles = recv + 1 + delay;
+                Candidate c;
+                c.action = {Kind::Cross, s.holder, r.unum, meet, v0, cycles, opp - recv};
+                c.result = s;
+                c.result.ball = meet;
+                c.result.holder = r.unum;
+                c.result.time = s.time + cycles;
+                c.result.offside_x = std::max(s.offside_x, meet.x);
+                for (Player& p : c.result.ours) {
+                    if (p.unum == r.unum) {
+                        p.pos = meet;
+                        p.vel = Vector2D(0.0, 0.0);
+                    }
+                }
+                c.result.theirs = advanceOpponents(s.theirs, meet, cycles);
+                out.push_back(std::move(c));
+                break;  // the fastest cross that works
+            }
+        }
+    }
+}
+
 double shotChance(int goalie_lead) {
     if (goalie_lead < kShotMinGoalieLead) return 0.0;
     if (goalie_lead > 0) return kShotChanceClear;
@@ -480,6 +550,7 @@ std::unique_ptr<Generator> makeGenerator(const std::string& name) {
     if (name == "pass") return std::make_unique<PassGenerator>();
     if (name == "dribble") return std::make_unique<DribbleGenerator>();
     if (name == "self_pass") return std::make_unique<SelfPassGenerator>();
+    if (name == "cross") return std::make_unique<CrossGenerator>();
     if (name == "shoot") return std::make_unique<ShootGenerator>();
     if (name == "hold") return std::make_unique<HoldGenerator>();
     if (name == "clear") return std::make_unique<ClearGenerator>();
@@ -488,12 +559,15 @@ std::unique_ptr<Generator> makeGenerator(const std::string& name) {
 }  // namespace
 
 std::vector<std::string> generatorNames() {
-    return {"pass", "dribble", "self_pass", "shoot", "hold", "clear"};
+    return {"pass", "dribble", "self_pass", "cross", "shoot", "hold", "clear"};
 }
 
 std::vector<std::string> defaultGeneratorNames() {
     // Not the self pass: against helios-base it changed nothing (19 games, 1.84 goals against
-    // a game, 1.80 without), and it is chosen about a dozen times a game.
+    // a game, 1.80 without), and it is chosen about a dozen times a game. Nor the cross: we
+    // seldom get the ball past x = 30 (8% of the play is in their third), so it is chosen a
+    // few times a game; with it 0.1 goals for and 2.1 against a game over 10 games, 0 and
+    // 1.6 without (seeds 41, 42).
     return {"pass", "dribble", "shoot", "hold", "clear"};
 }
 

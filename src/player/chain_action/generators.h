@@ -142,6 +142,17 @@ class SelfPassGenerator final : public Generator {
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
 
+// Crosses: from the last 22 m before their goal line, the ball played firmly toward a teammate
+// near their goal, kept when he gets to some point of its way (reacting a cycle late) before
+// any opponent does (the goalie with his catch area): he meets it on its way, where a pass's
+// rule (nobody else near any point of the way until it stops at him) finds nothing in a
+// packed box. The state after it is the receiver at the ball where he meets it.
+class CrossGenerator final : public Generator {
+  public:
+    const char* name() const override { return "cross"; }
+    void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
+};
+
 // Shots at points along the goal line between the posts, at full speed, that no field player
 // of theirs reaches before the ball crosses the line; they react a cycle after the kick. The
 // goalie's lead at the ball's path gives the shot's chance (Action::success, shotChance()):
