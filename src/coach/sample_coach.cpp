@@ -130,6 +130,16 @@ std::optional<SampleCoach::Substitute> SampleCoach::chooseSubstitute(
     return Substitute{tired, best};
 }
 
+std::array<int, 12> SampleCoach::keepAbsentTypes(std::array<int, 12> plan,
+                                                 const std::array<int, 12>& current,
+                                                 const std::array<bool, 12>& here) {
+    // The server refuses a change for a player not connected.
+    for (std::size_t unum = 1; unum < plan.size(); ++unum) {
+        if (!here[unum]) plan[unum] = current[unum];
+    }
+    return plan;
+}
+
 void SampleCoach::countKickOffTypes(const CoachWorld& world, std::array<int, 64>& used) {
     for (int unum = 1; unum <= 11; ++unum) {
         const int type = world.teammate(unum).type;
@@ -172,26 +182,30 @@ void SampleCoach::decide(std::vector<std::string>& commands) {
                                                  std::to_string(sub->type));
         }
     }
-    // Once the whole team is on the field: a player who connects later takes the lowest type
-    // left, whatever was planned for him.
-    auto allHere = [&] {
+    // Once the whole team is on the field, or after kTeamWaitCycles without it: a player who
+    // connects later takes the lowest type left, whatever was planned for him.
+    if (!types_assigned_ && g.mode == PlayMode::BeforeKickOff && g.player_types.received(1)) {
+        ++team_wait_;
+        std::array<bool, 12> here{};
+        bool all_here = true;
         for (int unum = 1; unum <= 11; ++unum) {
-            if (!world().teammate(unum).seen) return false;
+            here[static_cast<std::size_t>(unum)] = world().teammate(unum).seen;
+            all_here = all_here && world().teammate(unum).seen;
         }
-        return true;
-    };
-    if (!types_assigned_ && g.mode == PlayMode::BeforeKickOff && g.player_types.received(1) &&
-        allHere()) {
+        if (!all_here && team_wait_ < kTeamWaitCycles) return;
         std::array<int, 12> current{};
         for (int unum = 1; unum <= 11; ++unum)
             current[static_cast<std::size_t>(unum)] = world().teammate(unum).type;
-        const auto plan = assignTypes(g.player_types, g.server_param, g.player_param);
-        for (const auto& [unum, type] :
-             typeChanges(current, plan, g.player_types.size(), g.player_param)) {
+        const auto plan = keepAbsentTypes(
+            assignTypes(g.player_types, g.server_param, g.player_param), current, here);
+        const auto changes = typeChanges(current, plan, g.player_types.size(), g.player_param);
+        for (const auto& [unum, type] : changes) {
             commands.push_back(command::changePlayerType(unum, type));
         }
         types_assigned_ = true;
-        debugLog().text(DebugLog::kTeam, "assigned " + std::to_string(commands.size()) + " types");
+        debugLog().text(DebugLog::kTeam, "type changes " + std::to_string(changes.size()) +
+                                             " after " + std::to_string(team_wait_) + " cycles" +
+                                             (all_here ? "" : ", some missing"));
     }
 }
 

@@ -34,6 +34,14 @@ class SampleCoach final : public CoachAgent {
                                                         const std::array<int, 12>& plan,
                                                         int type_count, const PlayerParam& pp);
 
+    // Before kick-off the types wait for the whole team, for at most kTeamWaitCycles of the
+    // coach's cycles; then they go to those on the field, and a player still missing keeps
+    // the type he has (`here`: index 1..11). Pure.
+    static constexpr int kTeamWaitCycles = 100;
+    static std::array<int, 12> keepAbsentTypes(std::array<int, 12> plan,
+                                               const std::array<int, 12>& current,
+                                               const std::array<bool, 12>& here);
+
     // A substitution now, as (unum, type): the most tired field player who said he is below
     // kTiredFraction in the last kStaminaFreshness cycles (and since his last substitution),
     // given his own type again if that type has not been used for a substitution yet, else
@@ -61,6 +69,7 @@ class SampleCoach final : public CoachAgent {
 
   private:
     bool types_assigned_ = false;
+    int team_wait_ = 0;  // coach cycles before kick-off spent waiting for the whole team
     bool graphic_sent_ = false;
     int subs_ = 0;
     int last_sub_cycle_ = -1000;

@@ -67,6 +67,29 @@ TEST(SampleCoach, PtMaxAllowsATypeTwice) {
     EXPECT_EQ(plan[10], 1);
 }
 
+TEST(SampleCoach, PlayersStillMissingAfterTheWaitKeepTheirTypesAndGetNoChange) {
+    PlayerParam pp;  // pt_max 1
+    // As the server hands them out: player u wears type u - 1; 9 and 10 never came.
+    std::array<int, 12> current{};
+    for (int u = 1; u <= 11; ++u) current[static_cast<std::size_t>(u)] = u - 1;
+    current[9] = current[10] = 0;
+    std::array<bool, 12> here{};
+    here.fill(true);
+    here[9] = here[10] = false;
+    std::array<int, 12> plan = current;
+    for (int u = 2; u <= 11; ++u) plan[static_cast<std::size_t>(u)] = u + 5;
+    const auto kept = SampleCoach::keepAbsentTypes(plan, current, here);
+    EXPECT_EQ(kept[9], 0);
+    EXPECT_EQ(kept[10], 0);
+    EXPECT_EQ(kept[11], 16);
+    EXPECT_EQ(kept[2], 7);
+    for (const auto& [unum, type] : SampleCoach::typeChanges(current, kept, 18, pp)) {
+        EXPECT_NE(unum, 9);
+        EXPECT_NE(unum, 10);
+        EXPECT_EQ(type, kept[static_cast<std::size_t>(unum)]);
+    }
+}
+
 TEST(SampleCoach, TypeChangesGoInAnOrderTheServerAccepts) {
     PlayerParam pp;  // pt_max 1
     // As the server hands them out: player u wears type u - 1.
