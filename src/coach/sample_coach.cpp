@@ -114,13 +114,14 @@ std::optional<SampleCoach::Substitute> SampleCoach::chooseSubstitute(
     };
     const int own = world.teammate(tired).type;
     if (!usedUp(own)) return Substitute{tired, own};
-    // Another type: unused for substitutions, and fewer than pt_max of ours wear it.
+    // Another type: unused for substitutions, and room for it on the field (fewer than
+    // pt_max of ours wear it, or the default with allow_mult_default_type).
     int best = -1;
     for (int id = 0; id < g.player_types.size(); ++id) {
         if (usedUp(id)) continue;
         int on_field = 0;
         for (int u = 1; u <= 11; ++u) on_field += world.teammate(u).type == id ? 1 : 0;
-        if (on_field >= g.player_param.pt_max) continue;
+        if (!typeHasRoom(id, on_field, g.player_param)) continue;
         if (best < 0 || g.player_types.get(id)->realSpeedMax(g.server_param) >
                             g.player_types.get(best)->realSpeedMax(g.server_param)) {
             best = id;

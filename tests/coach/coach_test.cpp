@@ -165,6 +165,23 @@ TEST(SampleCoach, TheTypesWornAtKickOffCountAsUsedSoATiredPlayerGetsAnother) {
     EXPECT_EQ(sub->type, 0);
 }
 
+TEST(SampleCoach, WithAllowMultDefaultTypeTheDefaultIsNeverFullOnTheField) {
+    // His own type (3) is used up, and so is every other but the default, which ten of us
+    // wear: over pt_max, yet the server lets anyone into it (OnlineCoach::change_player_type).
+    SubFixture f;
+    feed(f.w, "(change_player_type 9 3)");
+    feed(f.w, staminaSay(4500, 9, 0.05));
+    f.used.fill(1);
+    f.used[0] = 10;
+    ASSERT_GT(f.w.game().player_types.size(), 3);
+    EXPECT_FALSE(SampleCoach::chooseSubstitute(f.w, f.fresh, f.used, 4510));
+    f.w.game().player_param.allow_mult_default_type = true;
+    const auto sub = SampleCoach::chooseSubstitute(f.w, f.fresh, f.used, 4510);
+    ASSERT_TRUE(sub);
+    EXPECT_EQ(sub->unum, 9);
+    EXPECT_EQ(sub->type, 0);
+}
+
 TEST(SampleCoach, TheMostTiredPlayerWhoSaidSoIsSubstitutedWithHisOwnType) {
     SubFixture f;
     feed(f.w, staminaSay(4500, 7, 0.20));
