@@ -24,9 +24,10 @@ std::array<int, 12> SampleCoach::assignTypes(const PlayerTypes& types, const Ser
     std::array<int, 12> out{};
     out.fill(0);
     // Faster first; among equals, the one that tires less. The default type is one of them:
-    // without allow_mult_default_type it too is worn by at most pt_max players (the server
-    // hands out types 1-10 to players 2-11 as they connect), so every field player gets the
-    // best type left, not only those a type faster than the default is left for.
+    // without allow_mult_default_type it too is worn by at most pt_max players (at the first
+    // kick-off the server gives each player the coach left alone the lowest type left, the
+    // goalie first: Team::assignPlayerTypes()), so every field player gets the best type
+    // left, not only those a type faster than the default is left for.
     std::vector<int> ids(static_cast<std::size_t>(std::max(0, types.size())));
     std::iota(ids.begin(), ids.end(), 0);
     auto score = [&](int id) {
