@@ -75,6 +75,12 @@ std::vector<Player> advanceOpponents(const std::vector<Player>& theirs, const Ve
     return out;
 }
 
+// Faster than what one kick from here gives (as far as the state knows it): a first kick
+// must ready the ball, and pressed (one kick only) it cannot be played at all.
+bool needsTwoKicks(const State& s, double v0, const Vector2D& to) {
+    return (s.one_kick || s.kick_speed_known) && v0 > kOneKickShare * s.oneKickSpeedToward(to);
+}
+
 }  // namespace
 
 std::string kindName(Kind k) {
@@ -259,8 +265,7 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 if (!v0 || *v0 > kMaxKickSpeed) continue;
                 // Faster than one kick gives: pressed, out of the question; else a first kick
                 // readies the ball, a cycle lost.
-                const bool two_kicks = (s.one_kick || s.kick_speed_known) &&
-                                       *v0 > kOneKickShare * s.oneKickSpeedToward(pt.pos);
+                const bool two_kicks = needsTwoKicks(s, *v0, pt.pos);
                 if (s.one_kick && two_kicks) continue;
                 if (*v0 * ball.decayPow(n) > kMaxArrivalSpeed) continue;
                 const int delay = two_kicks ? 1 : 0;
@@ -376,8 +381,7 @@ void SelfPassGenerator::generate(const State& s, const Context& ctx,
             if (!inField(target, 3.0)) break;  // longer runs only get further out
             const auto v0 = ball.firstSpeedFor(len, travel);
             if (!v0 || *v0 > kMaxKickSpeed) continue;
-            if ((s.one_kick || s.kick_speed_known) &&
-                *v0 > kOneKickShare * s.oneKickSpeedToward(target)) {
+            if (needsTwoKicks(s, *v0, target)) {
                 continue;  // one kick must do it: a second would leave him standing
             }
             // Every opponent later than the ball at every point of its way, by the margin:
@@ -421,8 +425,7 @@ void CrossGenerator::generate(const State& s, const Context& ctx,
             if (dist < kCrossMinLength) continue;
             const Vector2D dir = (aim - s.ball) / dist;
             for (double v0 : kCrossSpeeds) {
-                const bool two_kicks = (s.one_kick || s.kick_speed_known) &&
-                                       v0 > kOneKickShare * s.oneKickSpeedToward(aim);
+                const bool two_kicks = needsTwoKicks(s, v0, aim);
                 if (s.one_kick && two_kicks) continue;
                 const int delay = two_kicks ? 1 : 0;
                 // Its way runs on past the aim: he may meet it a little beyond.
