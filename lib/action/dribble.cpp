@@ -10,6 +10,43 @@
 
 namespace ss2d {
 
+int Dribble::runAfter(const ActionContext& ctx, double collide) const {
+    const PlayerModel& pm = ctx.player();
+    const KickModel& km = ctx.kick();
+    const BallModel& bm = ctx.ballModel();
+    const PlayerState& s0 = ctx.self();
+    const BallState& b0 = ctx.ball();
+    // Only a ball already rolling our way, ahead of us: one we kicked for this run.
+    const Vector2D body = Vector2D::polar2vector(1.0, s0.body);
+    if (b0.vel.r() < kMinRollSpeed || b0.vel.innerProduct(body) < b0.vel.r() * 0.95) return 0;
+    if ((b0.pos - s0.pos).innerProduct(body) <= 0.0) return 0;
+    PlayerState s = s0;
+    Vector2D ball_pos = b0.pos;
+    Vector2D vel = b0.vel;
+    for (int t = 1; t <= max_dashes; ++t) {
+        const Vector2D self_before = s.pos;
+        s = pm.dash(s, dash_power, 0.0);
+        const Vector2D ball_step = vel;
+        ball_pos += vel;
+        vel *= bm.decay();
+        if (ball_pos.dist(s.pos) < collide) return 0;
+        if (std::fabs(ball_pos.x) > ServerParam::PITCH_HALF_LENGTH - 0.5 ||
+            std::fabs(ball_pos.y) > ServerParam::PITCH_HALF_WIDTH - 0.5) {
+            return 0;
+        }
+        for (const Threat& th : ctx.threats()) {
+            if (ball_pos.dist(th.pos) < th.radius + th.step * (t - 1)) return 0;
+        }
+        // Met again still ahead of us, the ball no longer running away: the run is on.
+        if (km.isKickable(s.pos, ball_pos) &&
+            (ball_step - (s.pos - self_before)).innerProduct(body) <= 0.0 &&
+            (ball_pos - s.pos).innerProduct(body) > pm.size()) {
+            return t;
+        }
+    }
+    return 0;
+}
+
 std::optional<DribblePlan> Dribble::plan(const ActionContext& ctx) const {
     if (!ctx.kickable()) return std::nullopt;
     const PlayerModel& pm = ctx.player();
@@ -38,9 +75,15 @@ std::optional<DribblePlan> Dribble::plan(const ActionContext& ctx) const {
         return p;
     }
 
+    const double collide = pm.size() + bm.size() + 0.05;
+    if (const int n = runAfter(ctx, collide); n > 0) {
+        DribblePlan p;
+        p.kind = DribblePlan::Dash;
+        p.dashes = n;
+        return p;
+    }
     const double rate = ctx.kickRate();
     const double dist_target = self1.dist(target);
-    const double collide = pm.size() + bm.size() + 0.05;
     for (int n = max_dashes; n >= 1; --n) {
         // Self: the kick cycle (no dash), then n dashes.
         std::vector<Vector2D> self_path{s0.pos};
@@ -103,6 +146,9 @@ bool Dribble::execute(const WorldModel& world, CommandBuffer& commands) const {
             return true;
         case DribblePlan::Turn:
             commands.setBody(command::turn(p->moment));
+            return true;
+        case DribblePlan::Dash:
+            commands.setBody(command::dash(dash_power));
             return true;
         case DribblePlan::Hold: {
             HoldBall hold;

@@ -152,6 +152,22 @@ TEST(Dribble, CarriesTheBallToTheTargetAtSpeed) {
     EXPECT_LT(r.max_ball_dist, 4.0);
 }
 
+// The ball kicked for a short dribble is still kickable the next cycle, a metre ahead and
+// rolling: the dribbler runs after it, as planned, instead of kicking it again (a second kick
+// from a standing start only slows it down).
+TEST(Dribble, AShortDribbleIsOneKickAndTheRunAfterIt) {
+    for (const Vector2D ball : {Vector2D(0.5, 0.0), Vector2D(0.0, 0.5), Vector2D(-0.4, -0.4)}) {
+        Scene s;
+        s.ball = ball;
+        const DribbleRun r = dribble(s, {3.0 + ball.x, 0.0}, 30);
+        std::printf("dribble 3 m from (%.1f, %.1f): %d cycles, %d kicks\n", ball.x, ball.y,
+                    r.cycles, r.kicks);
+        ASSERT_GT(r.cycles, 0);
+        EXPECT_EQ(r.kicks, 1);
+        EXPECT_LE(r.cycles, 6);
+    }
+}
+
 TEST(Dribble, TurnsTowardATargetBehindAndKeepsTheBall) {
     Scene s;
     s.ball = {0.5, 0.2};

@@ -168,8 +168,59 @@ TEST(DribbleGenerator, ThreeMetresAnyWaySixOnlyStraightOn) {
             ++six;
             EXPECT_LE(std::fabs(dir), 12.0) << "a 6 m dribble that turns first";
         }
+        // One that turns first costs the chain its turn; straight on costs nothing.
+        EXPECT_EQ(c.action.cost > 0.0, std::fabs(dir) > 12.0) << dir;
     }
     EXPECT_EQ(six, 1);
+}
+
+TEST(FieldEvaluator, EachActionsCostIsTakenOffTheChain) {
+    Fixture f;
+    FieldEvaluator e;
+    const State s = f.holding(0.0, 0.0);
+    Action straight{Kind::Dribble, 7, 7, {3.5, 0.0}, 0.8, 4, 5};
+    Action turning = straight;
+    turning.cost = 2.0;
+    EXPECT_DOUBLE_EQ(e.evaluate(s, {straight, turning}, f.ctx),
+                     e.evaluate(s, {straight, straight}, f.ctx) - 2.0);
+}
+
+// A dribble is kept only when no opponent gets to the ball on its way; after it they stand
+// where they stood (moved on toward its end, the ORE term found them at the ball a second
+// time). A hold lets them close in.
+TEST(DribbleGenerator, ADribbleNobodyReachesLeavesTheOpponentsWhereTheyAre) {
+    Fixture f;
+    State s = f.holding(0.0, 0.0);
+    s.ours[0].body = 0.0;
+    s.theirs.push_back(f.opp(4, 10.0, 2.0));
+    const auto dribbles = run<DribbleGenerator>(s, f.ctx);
+    ASSERT_FALSE(dribbles.empty());
+    for (const auto& c : dribbles) {
+        ASSERT_EQ(c.result.theirs.size(), 1u);
+        EXPECT_EQ(c.result.theirs[0].pos, s.theirs[0].pos);
+    }
+    const auto hold = run<HoldGenerator>(s, f.ctx);
+    ASSERT_EQ(hold.size(), 1u);
+    EXPECT_LT(hold[0].result.theirs[0].pos.dist(s.ball), s.theirs[0].pos.dist(s.ball) - 0.5);
+}
+
+// Nor does a chain plan to be pressed later: with them left where they stand, an opponent
+// 6-12 m off no longer closes in on a dribble he cannot reach, so no chain ends in a clear
+// (whose value, 35 m on, beat carrying the ball: the search dribbled sideways to clear later).
+TEST(ChainSearch, AnOpponentWhoCannotReachTheDribblesMakesNoPlanEndInAClear) {
+    Fixture f;
+    for (double ox : {6.0, 8.0, 10.0, 12.0}) {
+        for (double oy : {0.0, 2.0, 4.0}) {
+            State s = f.holding(0.0, 0.0);
+            s.ours[0].body = 0.0;
+            s.theirs.push_back(f.opp(4, ox, oy));
+            const auto r = ChainSearch().search(s, f.ctx);
+            ASSERT_FALSE(r.path.empty());
+            EXPECT_EQ(r.path.front().kind, Kind::Dribble) << ox << " " << oy;
+            for (const Action& a : r.path)
+                EXPECT_NE(a.kind, Kind::Clear) << "opponent at " << ox << " " << oy;
+        }
+    }
 }
 
 TEST(SelfPassGenerator, StraightOnIntoOpenSpaceAndNoOpponentGetsToTheBallFirst) {
@@ -390,7 +441,7 @@ TEST(ChainSearch, FromOurThirdTheFirstMoveHasTheMarginAsked) {
     State s = f.holding(-40.0, 0.0);
     s.theirs.push_back(f.opp(4, -35.5, 1.5));
     s.theirs.push_back(f.opp(5, -37.0, -4.0));
-    s.ours.push_back(f.mate(6, -33.0, 8.0));
+    s.ours.push_back(f.mate(6, -44.0, 8.0));
     s.ours.push_back(f.mate(2, -45.0, -12.0));
     ChainSearch search;
     EXPECT_EQ(f.ctx.firstMoveMargin(), 0);
@@ -403,7 +454,7 @@ TEST(ChainSearch, FromOurThirdTheFirstMoveHasTheMarginAsked) {
     const auto safe = search.search(s, strict);
     ASSERT_FALSE(safe.path.empty());
     const Kind k = safe.path.front().kind;
-    EXPECT_TRUE(k == Kind::Pass || k == Kind::LeadPass || k == Kind::ThroughPass) << kindName(k);
+    EXPECT_TRUE(k != Kind::Hold && k != Kind::Clear && k != Kind::Shoot) << kindName(k);
     EXPECT_GE(safe.path.front().safety_margin, 2);
 }
 

@@ -88,6 +88,7 @@ struct Action {
     int duration = 0;          // cycles until the receiver controls the ball
     int safety_margin = 0;     // cycles the fastest opponent arrives after (≥ 1 to be generated)
     double success = 1.0;      // the chance it comes off (a shot's: shotChance())
+    double cost = 0.0;         // taken off the chain's value (a dribble that turns first)
 };
 
 }  // namespace ss2d::chain

@@ -30,6 +30,7 @@ double FieldEvaluator::evaluate(const State& s, const std::vector<Action>& path,
         v -= offensiveRisk(s, ctx);
     }
     if (!path.empty() && path.front().kind == Kind::Hold) v -= ctx.holdPenalty();
+    for (const Action& a : path) v -= a.cost;
     return v - w_.per_action * static_cast<double>(path.size());
 }
 

@@ -11,6 +11,7 @@ namespace ss2d::chain {
 // opponent goal. Cyrus2D's Offensive Risk Evaluation (ORE) subtracts a penalty indexed by the
 // cycles the fastest opponent needs to reach the ball holder: the nearer, the riskier (seven
 // descending values; beyond them no penalty). A shot is worth its chance (Action::success).
+// Every action's own cost (Action::cost) comes off the chain.
 class FieldEvaluator {
   public:
     struct Weights {

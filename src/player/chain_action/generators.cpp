@@ -17,6 +17,10 @@ constexpr double kMaxKickSpeed = 2.7;     // one strong kick, a little under bal
 constexpr double kMaxArrivalSpeed = 1.8;  // faster than this is hard to control
 constexpr double kOneKickShare = 0.95;    // of one kick's best speed, what a plan counts on
 constexpr double kDribbleSpeed = 0.8;     // m per cycle with the ball, kick and dashes
+// Taken off a chain whose dribble turns first (Action::cost). Replanned at every touch, near
+// ties between directions that each need a turn had the holder turning to and fro with the
+// ball: a winger at their corner flag turned for 30 cycles and never kicked it.
+constexpr double kDribbleTurnCost = 2.0;
 // The ball reaches a lead or through pass's target this many cycles after the receiver could
 // (a direct pass's: kDirectPassSlack). On time to the cycle, a receiver a cycle late sees the
 // ball go past at 1.7 m/cycle and chases it from behind: in a game against helios-base his
@@ -63,7 +67,12 @@ bool inField(const Vector2D& p, double margin = 1.0) {
            std::fabs(p.y) < ServerParam::PITCH_HALF_WIDTH - margin;
 }
 
-// Opponents close in on the new ball position while the action runs.
+// Opponents close in on the ball while the holder keeps it (a hold). A pass, dribble, self
+// pass or cross is kept only when no opponent gets to the ball anywhere on its way; its result
+// leaves them where they are. Moving them on toward its end as well counted that danger twice
+// (the ORE term then found them at the ball): against helios-base the planner held or went
+// sideways, 18% of midfield dribbles went forward, the ball was in their third 9.5% of the
+// time (20% with them left where they are, 20 games).
 std::vector<Player> advanceOpponents(const std::vector<Player>& theirs, const Vector2D& ball,
                                      int cycles) {
     std::vector<Player> out = theirs;
@@ -294,7 +303,6 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 for (Player& p : c.result.ours) {
                     if (p.unum == r.unum) p.pos = pt.pos;
                 }
-                c.result.theirs = advanceOpponents(s.theirs, pt.pos, n + 1 + delay);
                 out.push_back(std::move(c));
                 break;
             }
@@ -343,6 +351,7 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
             if (!safe) continue;
             Candidate c;
             c.action = {Kind::Dribble, s.holder, s.holder, target, kDribbleSpeed, n, margin};
+            c.action.cost = turn * kDribbleTurnCost;
             c.result = s;
             c.result.ball = target;
             c.result.time = s.time + n;
@@ -353,7 +362,6 @@ void DribbleGenerator::generate(const State& s, const Context& ctx,
                     p.vel = Vector2D(0.0, 0.0);
                 }
             }
-            c.result.theirs = advanceOpponents(s.theirs, target, n);
             out.push_back(std::move(c));
         }
     }
@@ -401,7 +409,6 @@ void SelfPassGenerator::generate(const State& s, const Context& ctx,
                     p.vel = Vector2D(0.0, 0.0);
                 }
             }
-            c.result.theirs = advanceOpponents(s.theirs, target, travel);
             out.push_back(std::move(c));
         }
     }
@@ -454,7 +461,6 @@ void CrossGenerator::generate(const State& s, const Context& ctx,
                         p.vel = Vector2D(0.0, 0.0);
                     }
                 }
-                c.result.theirs = advanceOpponents(s.theirs, meet, cycles);
                 out.push_back(std::move(c));
                 break;  // the fastest cross that works
             }
