@@ -10,6 +10,20 @@
 
 namespace ss2d {
 
+namespace {
+// The ball at `ball_pos` t cycles from now stays in the field and no threat can have got to it.
+bool ballFreeAt(const ActionContext& ctx, const Vector2D& ball_pos, int t) {
+    if (std::fabs(ball_pos.x) > ServerParam::PITCH_HALF_LENGTH - 0.5 ||
+        std::fabs(ball_pos.y) > ServerParam::PITCH_HALF_WIDTH - 0.5) {
+        return false;
+    }
+    for (const Threat& th : ctx.threats()) {
+        if (ball_pos.dist(th.pos) < th.radius + th.step * (t - 1)) return false;
+    }
+    return true;
+}
+}  // namespace
+
 int Dribble::runAfter(const ActionContext& ctx, double collide) const {
     const PlayerModel& pm = ctx.player();
     const KickModel& km = ctx.kick();
@@ -29,14 +43,7 @@ int Dribble::runAfter(const ActionContext& ctx, double collide) const {
         const Vector2D ball_step = vel;
         ball_pos += vel;
         vel *= bm.decay();
-        if (ball_pos.dist(s.pos) < collide) return 0;
-        if (std::fabs(ball_pos.x) > ServerParam::PITCH_HALF_LENGTH - 0.5 ||
-            std::fabs(ball_pos.y) > ServerParam::PITCH_HALF_WIDTH - 0.5) {
-            return 0;
-        }
-        for (const Threat& th : ctx.threats()) {
-            if (ball_pos.dist(th.pos) < th.radius + th.step * (t - 1)) return 0;
-        }
+        if (ball_pos.dist(s.pos) < collide || !ballFreeAt(ctx, ball_pos, t)) return 0;
         // Met again still ahead of us, the ball no longer running away: the run is on.
         if (km.isKickable(s.pos, ball_pos) &&
             (ball_step - (s.pos - self_before)).innerProduct(body) <= 0.0 &&
@@ -109,13 +116,7 @@ std::optional<DribblePlan> Dribble::plan(const ActionContext& ctx) const {
             vel *= bm.decay();
             if (t <= n && ball_pos.dist(self_path[static_cast<std::size_t>(t)]) < collide)
                 ok = false;
-            if (std::fabs(ball_pos.x) > ServerParam::PITCH_HALF_LENGTH - 0.5 ||
-                std::fabs(ball_pos.y) > ServerParam::PITCH_HALF_WIDTH - 0.5) {
-                ok = false;
-            }
-            for (const Threat& th : ctx.threats()) {
-                if (ball_pos.dist(th.pos) < th.radius + th.step * (t - 1)) ok = false;
-            }
+            if (!ballFreeAt(ctx, ball_pos, t)) ok = false;
         }
         if (!ok) continue;
         DribblePlan p;

@@ -71,8 +71,8 @@ bool inField(const Vector2D& p, double margin = 1.0) {
 // pass or cross is kept only when no opponent gets to the ball anywhere on its way; its result
 // leaves them where they are. Moving them on toward its end as well counted that danger twice
 // (the ORE term then found them at the ball): against helios-base the planner held or went
-// sideways, 18% of midfield dribbles went forward, the ball was in their third 9.5% of the
-// time (20% with them left where they are, 20 games).
+// sideways, 18% of midfield dribbles went forward, the ball was in their third 8.9% of the
+// time (20.7% with them left where they are; 20 games each).
 std::vector<Player> advanceOpponents(const std::vector<Player>& theirs, const Vector2D& ball,
                                      int cycles) {
     std::vector<Player> out = theirs;
