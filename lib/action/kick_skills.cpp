@@ -129,14 +129,16 @@ bool ClearBall::leavesOverTouchline(const Vector2D& from, const AngleDeg& dir, d
     return std::fabs(x) < ServerParam::PITCH_HALF_LENGTH && x < before_x;
 }
 
-std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionContext& ctx) {
+std::optional<std::pair<AngleDeg, KickSolution>> ClearBall::plan(const ActionContext& ctx,
+                                                                 double min_dir, double max_dir) {
     if (!ctx.kickable()) return std::nullopt;
     const KickModel& km = ctx.kick();
     const double rate = ctx.kickRate();
     const Vector2D from = ctx.ball().pos;
     double best = -1e9;
     std::optional<std::pair<AngleDeg, KickSolution>> out;
-    for (double d = -85.0; d <= 85.0; d += 5.0) {
+    for (double d = -kMaxDir; d <= kMaxDir; d += 5.0) {
+        if (d < min_dir - 1e-9 || d > max_dir + 1e-9) continue;
         const AngleDeg dir(d);
         if (crossesOurGoalMouth(from, dir)) continue;
         const auto s = km.maxSpeedToward(ctx.ball().vel, dir, rate);

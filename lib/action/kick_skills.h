@@ -52,8 +52,12 @@ struct StopBall {
 // Clear the ball: the fastest kick in a direction away from our goal that keeps clear of
 // opponents and, from our half, does not roll out over the touchline there.
 struct ClearBall {
-    // Chosen direction and kick; nullopt if not kickable.
-    static std::optional<std::pair<AngleDeg, KickSolution>> plan(const ActionContext& ctx);
+    // Chosen direction and kick, among the absolute directions from `min_dir` to `max_dir`
+    // degrees (within +-kMaxDir: never back toward our goal line); nullopt if not kickable.
+    static constexpr double kMaxDir = 85.0;
+    static std::optional<std::pair<AngleDeg, KickSolution>> plan(const ActionContext& ctx,
+                                                                 double min_dir = -kMaxDir,
+                                                                 double max_dir = kMaxDir);
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
     // Whether a ball kicked from `from` toward `dir` passes in front of our goal within
     // `length` metres (the chain's passes use it too).

@@ -337,7 +337,10 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
     // never 15 m up the middle.
     if (world().ball().pos.x < 0.0) {
         const ActionContext actx(world());
-        if (const auto clear = ClearBall::plan(actx)) {
+        const auto [lo, hi] = set_play && goalie()
+                                  ? Strategy::goalieRestartClearDirs(world().ball().pos)
+                                  : std::pair(-ClearBall::kMaxDir, ClearBall::kMaxDir);
+        if (const auto clear = ClearBall::plan(actx, lo, hi)) {
             const Vector2D to = world().ball().pos + Vector2D::polar2vector(20.0, clear->first);
             if (lookBeforeKick(to, commands)) return true;
             sendKick(clear->second, commands);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "action/kick_skills.h"
+
 namespace ss2d {
 
 namespace fs = formation_situation;
@@ -142,6 +144,11 @@ Vector2D Strategy::goalieRestartSpot(const WorldModel& wm) {
     const double ball_y = wm.ball().known() ? wm.ball().pos.y : 0.0;
     const bool positive_y = high < low || (high == low && ball_y >= 0.0);
     return Vector2D(x, positive_y ? kGoalieSpotY : -kGoalieSpotY);
+}
+
+std::pair<double, double> Strategy::goalieRestartClearDirs(const Vector2D& ball) {
+    if (ball.y < 0.0) return {-ClearBall::kMaxDir, -kGoalieRestartWideFrom};
+    return {kGoalieRestartWideFrom, ClearBall::kMaxDir};
 }
 
 const std::string& Strategy::role(int unum) const {

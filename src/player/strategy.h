@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "formation/formation_set.h"
 #include "world/world_model.h"
@@ -52,6 +53,16 @@ class Strategy {
     static constexpr double kGoalieSpotInside = 2.0;
     static constexpr double kGoalieSpotY = 13.0;
     static constexpr double kGoalieSpotCrowdRadius = 20.0;
+    // Our goalie's restarts (a goal kick, the free kick after a catch) with no pass the
+    // planner finds safe: the ball is cleared toward the ball's touchline, kGoalieRestartWideFrom
+    // to ClearBall::kMaxDir degrees from straight upfield, never up the middle. helios-base
+    // presses the men in front of our area at a goal kick: cleared the usual way (about
+    // straight on) 23 of our 37 goal kicks in 40 games were won by them 15-25 m out, 8 of
+    // them followed by a goal. Wide, 26 of 31 were ours over 20 games (seeds 41-44), 9 of 24
+    // before on the same seeds; goals against stayed 1.6 a game (they cost about 0.2).
+    static constexpr double kGoalieRestartWideFrom = 40.0;
+    // [min, max] absolute directions (degrees, team frame) for that clear.
+    static std::pair<double, double> goalieRestartClearDirs(const Vector2D& ball);
 
   private:
     FormationSet set_;

@@ -247,6 +247,23 @@ TEST(ClearBall, KicksHardAwayFromTheOpponentsLine) {
     EXPECT_GT(p->second.power, 90.0);
 }
 
+TEST(ClearBall, KeepsToTheDirectionsAsked) {
+    // A goal kick with nobody near: the hardest kick is about straight upfield; asked for
+    // the directions toward the near touchline only, it goes there.
+    Scene s;
+    s.self_pos = {-47.6, -9.16};
+    s.ball = {-47.0, -9.16};
+    const ActionContext ctx(test::makeWorld(s));
+    const auto any = ClearBall::plan(ctx);
+    ASSERT_TRUE(any);
+    EXPECT_LT(std::fabs(any->first.degree()), 40.0);
+    const auto wide = ClearBall::plan(ctx, -ClearBall::kMaxDir, -40.0);
+    ASSERT_TRUE(wide);
+    EXPECT_GE(wide->first.degree(), -ClearBall::kMaxDir - 1e-9);
+    EXPECT_LE(wide->first.degree(), -40.0 + 1e-9);
+    EXPECT_FALSE(ClearBall::plan(ctx, 10.0, 5.0));  // no direction left
+}
+
 TEST(ClearBall, AvoidsADirectionNotLookedAtLately) {
     // Nobody seen: the hardest kick, about straight ahead. With the directions round it not
     // looked at for 10 cycles (where an unknown man may stand) it goes elsewhere.

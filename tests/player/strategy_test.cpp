@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../action/test_world.h"
+#include "action/kick_skills.h"
 
 namespace ss2d {
 namespace {
@@ -43,6 +44,15 @@ TEST(Situation, OurFreeKickInOurAreaTakesTheGoalieCatchFormation) {
     s.mode = PlayMode::FreeKickRight;
     s.ball = {-47.0, 3.0};
     EXPECT_EQ(strategy.situationName(test::makeWorld(s)), formation_situation::kFreeKickOpp);
+}
+
+TEST(GoalieRestart, WithoutASafePassTheBallIsClearedTowardItsTouchline) {
+    const auto low = Strategy::goalieRestartClearDirs({-47.0, -9.16});
+    EXPECT_DOUBLE_EQ(low.first, -ClearBall::kMaxDir);
+    EXPECT_DOUBLE_EQ(low.second, -Strategy::kGoalieRestartWideFrom);
+    const auto high = Strategy::goalieRestartClearDirs({-47.0, 9.16});
+    EXPECT_DOUBLE_EQ(high.first, Strategy::kGoalieRestartWideFrom);
+    EXPECT_DOUBLE_EQ(high.second, ClearBall::kMaxDir);
 }
 
 TEST(GoalieRestart, TheSpotIsAFrontCornerOfTheAreaOnTheEmptierSide) {
