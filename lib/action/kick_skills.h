@@ -64,9 +64,12 @@ struct ClearBall {
     static bool crossesOurGoalMouth(const Vector2D& from, const AngleDeg& dir,
                                     double length = 30.0);
     // Whether a ball kicked from `from` toward `dir`, rolling `roll` metres in all, crosses a
-    // touchline before it stops, at an x behind `before_x`.
+    // touchline before it stops, at an x behind `before_x`; from within kOnLineMargin of a
+    // touchline, unless it goes at least kMinInward degrees into the field.
     static bool leavesOverTouchline(const Vector2D& from, const AngleDeg& dir, double roll,
                                     double before_x);
+    static constexpr double kOnLineMargin = 1.0;  // metres
+    static constexpr double kMinInward = 10.0;    // degrees
     // A direction's score is about its speed (up to 2.7) plus at most 0.3 for going forward.
     static constexpr double kOverTouchlinePenalty = 2.0;
     // A direction not looked at lately may hold a man we do not know: over kUnseenFrom cycles

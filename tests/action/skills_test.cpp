@@ -324,6 +324,24 @@ TEST(ClearBall, LeavesOverTouchlineWhereThePathMeetsIt) {
     EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(-60.0), 45.0, 0.0));
     // From upfield it crosses in their half: a kick-in there is no gift.
     EXPECT_FALSE(ClearBall::leavesOverTouchline({10.0, 30.0}, AngleDeg(60.0), 45.0, 0.0));
+    // A kick-in on the line at y = -34: along it, or 5 degrees in, the kick's noise puts it
+    // out at once; 15 degrees in it stays; in their half it does not matter.
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(0.0), 45.0, 0.0));
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(5.0), 45.0, 0.0));
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(-20.0), 45.0, 0.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(15.0), 45.0, 0.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-29.0, 34.0}, AngleDeg(-15.0), 45.0, 0.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({20.0, -34.0}, AngleDeg(0.0), 45.0, 0.0));
+}
+
+TEST(ClearBall, AKickInOnOurHalfsLineGoesIntoTheField) {
+    // Nobody near, the ball on the touchline: the clear goes in by kMinInward or more.
+    Scene s;
+    s.self_pos = {-29.6, -33.7};
+    s.ball = {-29.0, -33.95};
+    const auto p = ClearBall::plan(ActionContext(test::makeWorld(s)));
+    ASSERT_TRUE(p);
+    EXPECT_GE(p->first.degree(), ClearBall::kMinInward - 1e-9);
 }
 
 TEST(ClearBall, StaysInPlayByOurTouchline) {
