@@ -123,8 +123,9 @@ bool ClearBall::leavesOverTouchline(const Vector2D& from, const AngleDeg& dir, d
     const Vector2D u = Vector2D::polar2vector(1.0, dir);
     // On the line (a kick-in): along it, or off it by less than the kick's noise, it goes out
     // at once. Against helios-base 23 of our 73 kick-ins in our third did (40 games).
+    const double inward = from.y > 0.0 ? -u.y : u.y;  // toward the field, per metre
     if (std::fabs(from.y) > ServerParam::PITCH_HALF_WIDTH - kOnLineMargin && from.x < before_x &&
-        u.y * (from.y > 0.0 ? -1.0 : 1.0) < std::sin(kMinInward * M_PI / 180.0)) {
+        inward < AngleDeg(kMinInward).sin()) {
         return true;
     }
     if (std::fabs(u.y) < 1e-6) return false;
