@@ -13,10 +13,7 @@ namespace ss2d {
 namespace {
 // The ball at `ball_pos` t cycles from now stays in the field and no threat can have got to it.
 bool ballFreeAt(const ActionContext& ctx, const Vector2D& ball_pos, int t) {
-    if (std::fabs(ball_pos.x) > ServerParam::PITCH_HALF_LENGTH - 0.5 ||
-        std::fabs(ball_pos.y) > ServerParam::PITCH_HALF_WIDTH - 0.5) {
-        return false;
-    }
+    if (!ServerParam::inPitch(ball_pos.x, ball_pos.y, 0.5)) return false;
     for (const Threat& th : ctx.threats()) {
         if (ball_pos.dist(th.pos) < th.radius + th.step * (t - 1)) return false;
     }
@@ -117,6 +114,14 @@ std::optional<DribblePlan> Dribble::plan(const ActionContext& ctx) const {
             if (t <= n && ball_pos.dist(self_path[static_cast<std::size_t>(t)]) < collide)
                 ok = false;
             if (!ballFreeAt(ctx, ball_pos, t)) ok = false;
+        }
+        // Met a few cycles late (a slow first dash, a noisy kick) it must still be in play: a
+        // dribble toward the touchline had put it out, a kick-in for them (15 in 10 games from
+        // midfield alone against helios-base).
+        for (int t = 0; t < kLateCycles && ok; ++t) {
+            ball_pos += vel;
+            vel *= bm.decay();
+            ok = ServerParam::inPitch(ball_pos.x, ball_pos.y);
         }
         if (!ok) continue;
         DribblePlan p;

@@ -34,6 +34,8 @@ struct Dribble {
     // A ball rolling at least this fast ahead of us along the body is one we kicked to run
     // onto: the run goes on (Dash) while it meets us again unhindered.
     static constexpr double kMinRollSpeed = 0.2;
+    // A kick's ball stays in the field this many cycles past the planned meeting.
+    static constexpr int kLateCycles = 3;
 
     const KickTable* table = nullptr;
     Vector2D target;

@@ -50,7 +50,7 @@ struct StopBall {
 };
 
 // Clear the ball: the fastest kick in a direction away from our goal that keeps clear of
-// opponents and, from our half, does not roll out over the touchline there.
+// opponents and does not roll out over a touchline.
 struct ClearBall {
     // Chosen direction and kick, among the absolute directions from `min_dir` to `max_dir`
     // degrees (within +-kMaxDir: never back toward our goal line); nullopt if not kickable.
@@ -64,10 +64,9 @@ struct ClearBall {
     static bool crossesOurGoalMouth(const Vector2D& from, const AngleDeg& dir,
                                     double length = 30.0);
     // Whether a ball kicked from `from` toward `dir`, rolling `roll` metres in all, crosses a
-    // touchline before it stops, at an x behind `before_x`; from within kOnLineMargin of a
-    // touchline, unless it goes at least kMinInward degrees into the field.
-    static bool leavesOverTouchline(const Vector2D& from, const AngleDeg& dir, double roll,
-                                    double before_x);
+    // touchline before it stops; from within kOnLineMargin of a touchline, unless it goes at
+    // least kMinInward degrees into the field.
+    static bool leavesOverTouchline(const Vector2D& from, const AngleDeg& dir, double roll);
     static constexpr double kOnLineMargin = 1.0;  // metres
     static constexpr double kMinInward = 10.0;    // degrees
     // A direction's score is about its speed (up to 2.7) plus at most 0.3 for going forward.

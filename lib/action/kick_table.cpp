@@ -19,8 +19,7 @@ double threatMargin(const std::vector<Threat>& threats, const Vector2D& p, int c
 }
 
 bool inPitch(const Vector2D& p) {
-    return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH &&
-           std::fabs(p.y) < ServerParam::PITCH_HALF_WIDTH;
+    return ServerParam::inPitch(p.x, p.y);
 }
 
 }  // namespace

@@ -41,6 +41,11 @@ struct ServerParam {
     // x of the penalty-area line on the right (positive) side.
     static constexpr double PENALTY_AREA_X = PITCH_HALF_LENGTH - PENALTY_AREA_LENGTH;
     static constexpr double GOAL_AREA_X = PITCH_HALF_LENGTH - GOAL_AREA_LENGTH;
+    // Inside the pitch's lines, at least `margin` metres in from them.
+    static bool inPitch(double x, double y, double margin = 0.0) {
+        return std::fabs(x) < PITCH_HALF_LENGTH - margin &&
+               std::fabs(y) < PITCH_HALF_WIDTH - margin;
+    }
     // Inside our penalty area (team frame: our goal at x = -PITCH_HALF_LENGTH), the area
     // grown by `margin` on its open sides.
     static bool inOurPenaltyArea(double x, double y, double margin = 0.0) {

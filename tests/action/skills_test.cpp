@@ -187,6 +187,37 @@ TEST(Dribble, KeepsTheBallAwayFromAPassiveOpponentNearThePath) {
     EXPECT_GT(r.min_opp_dist, kickable());
 }
 
+// Toward the touchline the kick must leave the ball in play even if he meets it
+// kLateCycles late: against helios-base a dribble at the line from 5 m in put it out, and
+// the kick-in was theirs.
+TEST(Dribble, TowardTheTouchlineTheBallStaysInWhenMetLate) {
+    for (const double from_line : {3.0, 4.0, 5.0, 6.0}) {
+        Scene s;
+        const double y = -ServerParam::PITCH_HALF_WIDTH + from_line;
+        s.self_pos = {0.0, y};
+        s.body = -90.0;
+        s.ball = {0.0, y - 0.5};
+        Dribble d;
+        d.table = &table();
+        d.target = {0.0, -ServerParam::PITCH_HALF_WIDTH + 1.5};  // the chain's nearest target
+        const WorldModel w = test::makeWorld(s);
+        const auto plan = d.plan(ActionContext(w));
+        ASSERT_TRUE(plan.has_value());
+        if (plan->kind != DribblePlan::Kick) continue;
+        CommandBuffer cb;
+        ASSERT_TRUE(d.execute(w, cb));
+        const Scene after = test::step(s, cb);
+        // Nobody meets it: the ball rolls on alone.
+        const BallModel bm{ServerParam{}};
+        BallState b{after.ball, after.ball_vel};
+        for (int t = 0; t < plan->dashes + Dribble::kLateCycles; ++t) b = bm.step(b);
+        std::printf("%.0f m from the line: %d dashes, ball %.2f m from it %d cycles late\n",
+                    from_line, plan->dashes, ServerParam::PITCH_HALF_WIDTH + b.pos.y,
+                    Dribble::kLateCycles);
+        EXPECT_TRUE(ServerParam::inPitch(b.pos.x, b.pos.y)) << from_line << " m from the line";
+    }
+}
+
 // ---------------------------------------------------------------- kick skills
 
 TEST(SmartKick, ShootsAtTheRequestedSpeedThroughTheTable) {
@@ -315,23 +346,25 @@ TEST(ClearBall, NeverAlongOurGoalLineFromTheByline) {
 
 TEST(ClearBall, LeavesOverTouchlineWhereThePathMeetsIt) {
     // From (-30, 30) at 60 degrees the path meets y = 34 after 4 / sin 60 = 4.62 m, at
-    // x = -30 + 4.62 cos 60 = -27.7: our half.
-    EXPECT_TRUE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(60.0), 45.0, 0.0));
-    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(60.0), 4.5, 0.0));
-    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(60.0), 45.0, -28.0));
+    // x = -30 + 4.62 cos 60 = -27.7.
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(60.0), 45.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(60.0), 4.5));
     // Along the touchline it never gets there; away from it, the far one is 64 m off.
-    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(0.0), 45.0, 0.0));
-    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(-60.0), 45.0, 0.0));
-    // From upfield it crosses in their half: a kick-in there is no gift.
-    EXPECT_FALSE(ClearBall::leavesOverTouchline({10.0, 30.0}, AngleDeg(60.0), 45.0, 0.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(0.0), 45.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-30.0, 30.0}, AngleDeg(-60.0), 45.0));
+    // From upfield too: a kick-in in their half is the ball given away all the same.
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({10.0, 30.0}, AngleDeg(60.0), 45.0));
+    // Over their goal line it is a goal kick, not a kick-in: that path meets y = 34 beyond
+    // x = 52.5.
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({45.0, 30.0}, AngleDeg(20.0), 45.0));
     // A kick-in on the line at y = -34: along it, or 5 degrees in, the kick's noise puts it
-    // out at once; 15 degrees in it stays; in their half it does not matter.
-    EXPECT_TRUE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(0.0), 45.0, 0.0));
-    EXPECT_TRUE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(5.0), 45.0, 0.0));
-    EXPECT_TRUE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(-20.0), 45.0, 0.0));
-    EXPECT_FALSE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(15.0), 45.0, 0.0));
-    EXPECT_FALSE(ClearBall::leavesOverTouchline({-29.0, 34.0}, AngleDeg(-15.0), 45.0, 0.0));
-    EXPECT_FALSE(ClearBall::leavesOverTouchline({20.0, -34.0}, AngleDeg(0.0), 45.0, 0.0));
+    // out at once; 15 degrees in it stays.
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(0.0), 45.0));
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(5.0), 45.0));
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(-20.0), 45.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-29.0, -34.0}, AngleDeg(15.0), 45.0));
+    EXPECT_FALSE(ClearBall::leavesOverTouchline({-29.0, 34.0}, AngleDeg(-15.0), 45.0));
+    EXPECT_TRUE(ClearBall::leavesOverTouchline({20.0, -34.0}, AngleDeg(0.0), 45.0));
 }
 
 TEST(ClearBall, AKickInOnOurHalfsLineGoesIntoTheField) {
@@ -344,22 +377,25 @@ TEST(ClearBall, AKickInOnOurHalfsLineGoesIntoTheField) {
     EXPECT_GE(p->first.degree(), ClearBall::kMinInward - 1e-9);
 }
 
-TEST(ClearBall, StaysInPlayByOurTouchline) {
-    // By the touchline in our half, facing it, with opponents in front and inside him: the
-    // fastest free direction is out over the touchline next to him (their kick-in there).
-    Scene s;
-    s.self_pos = {-30.0, 31.0};
-    s.body = 60.0;
-    s.ball = {-29.6, 31.6};
-    for (const Vector2D& o :
-         {Vector2D(-22.0, 30.0), Vector2D(-24.0, 24.0), Vector2D(-30.0, 22.0)}) {
-        s.opponents.push_back({o, {0.0, 0.0}, 180.0});
+TEST(ClearBall, StaysInPlayByATouchline) {
+    // By the touchline, facing it, with opponents in front and inside him: the fastest free
+    // direction is out over the touchline next to him, their kick-in there; in our half and
+    // in theirs alike (from midfield we gave helios-base 6.5 kick-ins a game).
+    for (const double x : {-30.0, 10.0}) {
+        Scene s;
+        s.self_pos = {x, 31.0};
+        s.body = 60.0;
+        s.ball = {x + 0.4, 31.6};
+        for (const Vector2D& o :
+             {Vector2D(x + 8.0, 30.0), Vector2D(x + 6.0, 24.0), Vector2D(x, 22.0)}) {
+            s.opponents.push_back({o, {0.0, 0.0}, 180.0});
+        }
+        const auto p = ClearBall::plan(ActionContext(test::makeWorld(s)));
+        ASSERT_TRUE(p);
+        const ServerParam sp;
+        EXPECT_FALSE(ClearBall::leavesOverTouchline(s.ball, p->first, 2.7 / (1.0 - sp.ball_decay)))
+            << "from x " << x << ": " << p->first.degree();
     }
-    const auto p = ClearBall::plan(ActionContext(test::makeWorld(s)));
-    ASSERT_TRUE(p);
-    const ServerParam sp;
-    EXPECT_FALSE(ClearBall::leavesOverTouchline(s.ball, p->first, 2.7 / (1.0 - sp.ball_decay), 0.0))
-        << p->first.degree();
 }
 
 // ---------------------------------------------------------------- tackle, goalie

@@ -63,8 +63,7 @@ constexpr int kCrossMaxCycles = 15;
 constexpr int kCrossMargin = 1;
 
 bool inField(const Vector2D& p, double margin = 1.0) {
-    return std::fabs(p.x) < ServerParam::PITCH_HALF_LENGTH - margin &&
-           std::fabs(p.y) < ServerParam::PITCH_HALF_WIDTH - margin;
+    return ServerParam::inPitch(p.x, p.y, margin);
 }
 
 // Opponents close in on the ball while the holder keeps it (a hold). A pass, dribble, self
