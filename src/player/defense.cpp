@@ -62,45 +62,68 @@ TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
     auto reach = [](const Vector2D& from, const Vector2D& p) {
         return 1.0 + std::max(0.0, from.dist(p) - 1.0);
     };
+    struct Outcome {
+        int ours = -1, theirs = -1;  // first cycle one of ours, of theirs, gets it; -1: nobody
+        Vector2D end;                // where the ball is when that happens, or goes out
+        bool out = false;
+    };
+    auto follow = [&](const Vector2D& vel) {
+        BallState b{ball, vel};
+        Outcome o;
+        o.end = b.pos;
+        for (int k = 1; k <= kTackleLookahead; ++k) {
+            b = bm.step(b);
+            o.end = b.pos;
+            if (!ServerParam::inPitch(b.pos.x, b.pos.y)) break;
+            for (const Vector2D& m : teammates) {
+                if (o.ours < 0 && reach(m, b.pos) <= k) o.ours = k;
+            }
+            for (const Vector2D& p : opponents) {
+                if (o.theirs < 0 && reach(p, b.pos) - 1.0 <= k) o.theirs = k;  // a cycle of doubt
+            }
+            if (o.ours >= 0 || o.theirs >= 0) break;
+        }
+        o.out = !ServerParam::inPitch(o.end.x, o.end.y);
+        return o;
+    };
+    // Over a touchline (or our goal line): theirs to restart. Past their goal line it is a
+    // goal kick at worst.
+    auto overOurLines = [](const Outcome& o) {
+        return o.out && o.end.x <= ServerParam::PITCH_HALF_LENGTH;
+    };
     TackleChoice best;
     double best_score = -1e9;
     for (int d = -180; d < 180; d += 10) {
-        BallState b{ball, bm.movedVelocity(ball_vel, accel(d))};
-        int ours = -1, theirs = -1;
-        Vector2D end = b.pos;
-        for (int k = 1; k <= kTackleLookahead; ++k) {
-            b = bm.step(b);
-            end = b.pos;
-            const bool out = std::fabs(b.pos.x) > ServerParam::PITCH_HALF_LENGTH ||
-                             std::fabs(b.pos.y) > ServerParam::PITCH_HALF_WIDTH;
-            if (out) break;
-            for (const Vector2D& m : teammates) {
-                if (ours < 0 && reach(m, b.pos) <= k) ours = k;
-            }
-            for (const Vector2D& o : opponents) {
-                if (theirs < 0 && reach(o, b.pos) - 1.0 <= k) theirs = k;  // a cycle of doubt
-            }
-            if (ours >= 0 || theirs >= 0) break;
-        }
-        const bool out = std::fabs(end.x) > ServerParam::PITCH_HALF_LENGTH ||
-                         std::fabs(end.y) > ServerParam::PITCH_HALF_WIDTH;
+        const Vector2D vel = bm.movedVelocity(ball_vel, accel(d));
+        const Outcome o = follow(vel);
         const bool own_goal =
-            end.x < -ServerParam::PITCH_HALF_LENGTH + 1.0 && std::fabs(end.y) < 10.0;
-        const bool to_mate = !own_goal && ours >= 0 && (theirs < 0 || ours < theirs);
+            o.end.x < -ServerParam::PITCH_HALF_LENGTH + 1.0 && std::fabs(o.end.y) < 10.0;
+        const bool to_mate = !own_goal && o.ours >= 0 && (o.theirs < 0 || o.ours < o.theirs);
         double score;
         if (own_goal) {
             score = -1e6;
+        } else if (o.out) {
+            score = overOurLines(o) ? kTackleOutScore : 500.0;
         } else if (to_mate) {
-            score = 1000.0 + end.x;
-        } else if (out) {
-            score = end.x > ServerParam::PITCH_HALF_LENGTH ? 500.0 : 0.0;  // a throw-in for them
+            score = 1000.0 + o.end.x;
         } else {
             // Theirs either way: the later and the further from our goal, the better.
-            score = (theirs < 0 ? kTackleLookahead : theirs) * 10.0 + 0.1 * end.x;
+            score = (o.theirs < 0 ? kTackleLookahead : o.theirs) * 10.0 + 0.1 * o.end.x;
+        }
+        // The man we tackle kicks it as often as not in the same cycle, and the two kicks add
+        // up: sent kTackleSpread off, would it go out over our lines? Then it is worth what
+        // it is with that chance of an out.
+        if (!o.out && !own_goal) {
+            for (const double off : {-kTackleSpread, kTackleSpread}) {
+                if (overOurLines(follow(vel.rotatedVector(AngleDeg(off))))) {
+                    score = (1.0 - kTackleOutRisk) * score + kTackleOutRisk * kTackleOutScore;
+                    break;
+                }
+            }
         }
         if (score > best_score) {
             best_score = score;
-            best = TackleChoice{static_cast<double>(d), to_mate, end};
+            best = TackleChoice{static_cast<double>(d), to_mate, o.end};
         }
     }
     return best;

@@ -38,7 +38,8 @@ std::vector<Blocker> fieldBlockers(const WorldModel& wm);
 
 // Where a tackle should send the ball: of the directions every 10 degrees, the one whose ball
 // (moved by the tackle and decaying) a teammate reaches before any opponent, furthest upfield;
-// if none, the one that keeps it from them longest. The tackler himself is frozen
+// if none, the one that keeps it from them longest; in play rather than out, and away from a
+// touchline it might go out over when it goes a little off. The tackler himself is frozen
 // (tackle_cycles) and does not count. `accel(dir)` is the tackle's acceleration for a
 // direction relative to the body. Players: positions with a top speed of ~1 m/cycle.
 struct TackleChoice {
@@ -47,6 +48,14 @@ struct TackleChoice {
     Vector2D end;  // where the ball is after kTackleLookahead cycles
 };
 constexpr int kTackleLookahead = 20;
+// Over a touchline or our goal line the ball is theirs to restart: worse than any ball still
+// in play. A direction that goes out when sent kTackleSpread degrees off (the tackled man's
+// kick in the same cycle adds to ours) is taken to go out with kTackleOutRisk: against
+// helios-base half the kick-ins we gave away came from tackles (47 in 20 games), most of
+// them ~30 degrees off the direction chosen.
+constexpr double kTackleOutScore = 0.0;
+constexpr double kTackleSpread = 30.0;
+constexpr double kTackleOutRisk = 0.5;
 TackleChoice chooseTackleDirection(const ServerParam& sp, const Vector2D& ball,
                                    const Vector2D& ball_vel,
                                    const std::function<Vector2D(double)>& accel,

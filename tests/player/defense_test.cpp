@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "physics/ball_model.h"
+
 namespace ss2d {
 namespace {
 
@@ -60,6 +62,26 @@ TEST(TackleDirection, WithNobodyOfOursAroundItIsKeptAwayFromThem) {
     const auto g = chooseTackleDirection(sp, {-48.0, 0.0}, {0.0, 0.0}, flatTackle, {},
                                          {{-40.0, 0.0}, {-48.0, 6.0}, {-48.0, -6.0}});
     EXPECT_FALSE(g.end.x < -ServerParam::PITCH_HALF_LENGTH + 1.0 && std::fabs(g.end.y) < 10.0);
+}
+
+TEST(TackleDirection, ByTheTouchlineItGoesInWideOfTheLine) {
+    const ServerParam sp;
+    // 1.3 m from the touchline, the dribbler on the ball from behind, two of theirs inside.
+    // Along the line nobody gets it, but with the dribbler's kick in the same cycle the ball
+    // goes up to kTackleSpread off, and then out: their kick-in.
+    const Vector2D ball(-15.5, -32.7);
+    const auto c = chooseTackleDirection(sp, ball, {0.0, 0.0}, flatTackle, {},
+                                         {{-16.3, -32.9}, {-2.0, -22.0}, {-14.0, -20.0}});
+    const BallModel bm(sp);
+    for (const double off : {-kTackleSpread, 0.0, kTackleSpread}) {
+        BallState b{ball, flatTackle(c.dir + off)};
+        bool out = false;
+        for (int k = 0; k < kTackleLookahead; ++k) {
+            b = bm.step(b);
+            out = out || !ServerParam::inPitch(b.pos.x, b.pos.y);
+        }
+        EXPECT_FALSE(out) << "tackled toward " << c.dir << ", sent " << off << " off";
+    }
 }
 
 TEST(AssignMarkers, TheMostDangerousOpponentGetsTheNearestMarkerAndNobodyIsDoubled) {
