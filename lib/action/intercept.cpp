@@ -32,8 +32,7 @@ InterceptPlan Intercept::plan(const PlayerModel& pm, const ServerParam& sp, cons
     go.stamina_floor = opt_.stamina_floor;
     for (std::size_t k = 1; k < ball_path.size(); ++k) {
         const Vector2D& b = ball_path[k];
-        if (std::fabs(b.x) > ServerParam::PITCH_HALF_LENGTH + 3.0 ||
-            std::fabs(b.y) > ServerParam::PITCH_HALF_WIDTH + 3.0) {
+        if (!ServerParam::inPitch(b.x, b.y, -3.0)) {
             break;
         }
         const int kk = static_cast<int>(k);

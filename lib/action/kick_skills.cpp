@@ -48,8 +48,7 @@ std::optional<std::pair<Vector2D, KickSolution>> HoldBall::plan(const ActionCont
         const Vector2D p = self1 + g.rel.rotatedVector(self.body);
         const Vector2D u = p - ball.pos;
         if ((u - ball.vel).r() > amax || u.r() > ctx.ballModel().speedMax()) continue;
-        if (std::fabs(p.x) > ServerParam::PITCH_HALF_LENGTH - 0.2 ||
-            std::fabs(p.y) > ServerParam::PITCH_HALF_WIDTH - 0.2) {
+        if (!ServerParam::inPitch(p.x, p.y, 0.2)) {
             continue;
         }
         double margin = 1e3;

@@ -112,8 +112,7 @@ bool NeckBallAndPlayers::execute(const WorldModel& world, CommandBuffer& command
              a += WorldModel::kDirSectorDeg) {
             const AngleDeg dir = body + AngleDeg(neck + a);
             const Vector2D probe = me + Vector2D::polar2vector(kSectorProbe, dir);
-            if (std::fabs(probe.x) > ServerParam::PITCH_HALF_LENGTH ||
-                std::fabs(probe.y) > ServerParam::PITCH_HALF_WIDTH) {
+            if (!ServerParam::inPitch(probe.x, probe.y)) {
                 continue;
             }
             score += sector_weight * std::min(world.dirCount(dir.degree()), 10);

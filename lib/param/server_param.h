@@ -41,7 +41,8 @@ struct ServerParam {
     // x of the penalty-area line on the right (positive) side.
     static constexpr double PENALTY_AREA_X = PITCH_HALF_LENGTH - PENALTY_AREA_LENGTH;
     static constexpr double GOAL_AREA_X = PITCH_HALF_LENGTH - GOAL_AREA_LENGTH;
-    // Inside the pitch's lines, at least `margin` metres in from them.
+    // Inside the pitch's lines, at least `margin` metres in from them (a negative margin: up
+    // to that far outside them).
     static bool inPitch(double x, double y, double margin = 0.0) {
         return std::fabs(x) < PITCH_HALF_LENGTH - margin &&
                std::fabs(y) < PITCH_HALF_WIDTH - margin;

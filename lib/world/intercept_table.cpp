@@ -77,8 +77,7 @@ void InterceptTable::compute(const ServerParam& sp, const Vector2D& ball_pos,
         const int credit = std::min(who.pos_count, kStaleCredit);
         for (int k = 0; k <= kHorizon; ++k) {
             const Vector2D& b = path_[static_cast<std::size_t>(k)];
-            if (std::fabs(b.x) > ServerParam::PITCH_HALF_LENGTH + 3.0 ||
-                std::fabs(b.y) > ServerParam::PITCH_HALF_WIDTH + 3.0) {
+            if (!ServerParam::inPitch(b.x, b.y, -3.0)) {
                 break;  // out of the field: nobody gets it in play
             }
             if (reachCycles(sp, who, b, k, *dash) - credit <= k) {

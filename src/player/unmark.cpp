@@ -20,8 +20,7 @@ std::optional<UnmarkSpot> unmarkSpot(const chain::State& s, const chain::Context
     }
     std::optional<UnmarkSpot> best;
     for (const Vector2D& p : spots) {
-        if (std::fabs(p.x) > ServerParam::PITCH_HALF_LENGTH - 2.0 ||
-            std::fabs(p.y) > ServerParam::PITCH_HALF_WIDTH - 2.0) {
+        if (!ServerParam::inPitch(p.x, p.y, 2.0)) {
             continue;
         }
         if (p.x > s.offside_x - 0.5 && p.x > s.ball.x) continue;  // he would be offside
