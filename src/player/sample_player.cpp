@@ -197,7 +197,7 @@ bool SamplePlayer::execute(const chain::Action& a, CommandBuffer& commands, int 
     // An opponent about to reach the ball leaves time for one kick only.
     if (chain::oneKickPressed(world())) max_kicks = 1;
     switch (a.kind) {
-        case chain::Kind::Pass:
+        case chain::Kind::Pass:  // the chain::sendsBall() kinds
         case chain::Kind::LeadPass:
         case chain::Kind::ThroughPass:
         case chain::Kind::Cross:
@@ -321,11 +321,7 @@ bool SamplePlayer::playTheBall(CommandBuffer& commands) {
         if (!risky && !stays_in_area && execute(first, commands)) {
             if (set_play) set_play_kick_cycle_ = game().time.cycle;
             noteHold(first.kind == chain::Kind::Hold);
-            const bool kick = first.kind == chain::Kind::Pass ||
-                              first.kind == chain::Kind::LeadPass ||
-                              first.kind == chain::Kind::ThroughPass ||
-                              first.kind == chain::Kind::Cross || first.kind == chain::Kind::Shoot;
-            if ((kick || chain::keepsBall(first.kind)) && !set_play)
+            if ((chain::sendsBall(first.kind) || chain::keepsBall(first.kind)) && !set_play)
                 committed_ = Commitment{first, game().time.cycle, 2};
             if (first.to != 0 && first.to != game().unum) {
                 announced_pass_ = comm::PassItem{first.to, first.target};

@@ -687,5 +687,22 @@ TEST(RootState, ATeammateOnTheBallPlansWithoutOurKickLimits) {
     for (const auto& c : out) EXPECT_NE(c.action.to, 7);
 }
 
+TEST(ChainKind, EveryKindIsSentKeptOrNeither) {
+    // The player commits to what it sends or keeps; a hold and a clear are decided afresh.
+    const Kind all[] = {Kind::Pass,  Kind::LeadPass, Kind::ThroughPass,
+                        Kind::Cross, Kind::Dribble,  Kind::SelfPass,
+                        Kind::Shoot, Kind::Hold,     Kind::Clear};
+    int sent = 0, kept = 0;
+    for (Kind k : all) {
+        EXPECT_FALSE(sendsBall(k) && keepsBall(k)) << kindName(k);
+        sent += sendsBall(k) ? 1 : 0;
+        kept += keepsBall(k) ? 1 : 0;
+    }
+    EXPECT_EQ(sent, 5);
+    EXPECT_EQ(kept, 2);
+    EXPECT_FALSE(sendsBall(Kind::Hold) || keepsBall(Kind::Hold));
+    EXPECT_FALSE(sendsBall(Kind::Clear) || keepsBall(Kind::Clear));
+}
+
 }  // namespace
 }  // namespace ss2d::chain

@@ -76,6 +76,11 @@ enum class Kind { Pass, LeadPass, ThroughPass, Cross, Dribble, SelfPass, Shoot, 
 inline bool keepsBall(Kind k) {
     return k == Kind::Dribble || k == Kind::SelfPass;
 }
+// A pass of any kind, a cross or a shot: the ball is kicked away to a point (a smart kick).
+inline bool sendsBall(Kind k) {
+    return k == Kind::Pass || k == Kind::LeadPass || k == Kind::ThroughPass || k == Kind::Cross ||
+           k == Kind::Shoot;
+}
 std::string kindName(Kind k);
 
 // One step of a plan: what the holder does, and what the planner expects of it.

@@ -187,7 +187,12 @@ int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D&
                            double first_speed, int steps, int delay) const {
     const Vector2D dir = (to - from).r() > 1e-9 ? (to - from) / (to - from).r() : Vector2D(1, 0);
     const double len = from.dist(to);
-    const std::vector<Vector2D> path = ballPath(from, dir, len, first_speed, steps);
+    return opponentReach(s, from, dir, len, ballPath(from, dir, len, first_speed, steps), delay);
+}
+
+int Context::opponentReach(const State& s, const Vector2D& from, const Vector2D& dir, double len,
+                           const std::vector<Vector2D>& path, int delay) const {
+    const int steps = static_cast<int>(path.size());
     int first = kNever;
     for (const Player& o : s.theirs) {
         // Far from the whole path: skip early (a player covers about 1 m per cycle).
@@ -435,13 +440,11 @@ void CrossGenerator::generate(const State& s, const Context& ctx,
                 if (s.one_kick && two_kicks) continue;
                 const int delay = two_kicks ? 1 : 0;
                 // Its way runs on past the aim: he may meet it a little beyond.
-                const Vector2D end = s.ball + dir * (dist + kCrossOverrun);
-                const int steps =
-                    std::min(kCrossMaxCycles, ball.cyclesToTravel(v0, dist + kCrossOverrun));
+                const double len = dist + kCrossOverrun;
+                const int steps = std::min(kCrossMaxCycles, ball.cyclesToTravel(v0, len));
                 if (steps <= 0) continue;
-                const std::vector<Vector2D> path =
-                    ctx.ballPath(s.ball, dir, dist + kCrossOverrun, v0, steps);
-                const int opp = ctx.opponentReach(s, s.ball, end, v0, steps, delay);
+                const std::vector<Vector2D> path = ctx.ballPath(s.ball, dir, len, v0, steps);
+                const int opp = ctx.opponentReach(s, s.ball, dir, len, path, delay);
                 const int recv = ctx.pathReach(r, path, std::min(opp, steps + 1), 1 - delay, 0);
                 if (recv > steps || recv + kCrossMargin > opp) continue;
                 const Vector2D meet = path[static_cast<std::size_t>(recv - 1)];

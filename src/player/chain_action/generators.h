@@ -52,6 +52,9 @@ class Context {
     // that many cycles more.
     int opponentReach(const State& s, const Vector2D& from, const Vector2D& to, double first_speed,
                       int steps, int delay = 0) const;
+    // The same along a path already built (ballPath() from `from`, `len` metres along `dir`).
+    int opponentReach(const State& s, const Vector2D& from, const Vector2D& dir, double len,
+                      const std::vector<Vector2D>& path, int delay) const;
     // Where the ball is k = 1..steps cycles after leaving `from` with `first_speed` along the
     // unit vector `dir`, stopping after `len` metres.
     std::vector<Vector2D> ballPath(const Vector2D& from, const Vector2D& dir, double len,
