@@ -120,6 +120,28 @@ TEST(Context, AnOpponentNotSeenLatelyIsCreditedOneCycleOfStaleness) {
     EXPECT_LT(f.ctx.pathReach(s.theirs[0], path, 1000, 0, 3), reach(5));
 }
 
+TEST(Context, BeyondOurThirdAPassGivesOpponentsACycleMore) {
+    // The same pass with the same opponent beside its way, from midfield and from our third:
+    // from midfield he is planned against a cycle early (a pass cut out there is their
+    // counter); in our third the plan's first move has a margin of its own.
+    Fixture f;
+    auto reach = [&](double x0, int reaction) {
+        State s = f.holding(x0, 0.0);
+        s.theirs = {f.opp(4, x0 + 10.0, 5.0)};
+        const Vector2D to(x0 + 15.0, 0.0);
+        const Vector2D dir = (to - s.ball).normalized();
+        const auto path = f.ctx.ballPath(s.ball, dir, s.ball.dist(to), 1.8, 12);
+        return std::pair(f.ctx.opponentReach(s, s.ball, to, 1.8, 12),
+                         f.ctx.pathReach(s.theirs[0], path, 1000, reaction, 0));
+    };
+    const auto [mid, mid_early] = reach(0.0, -1);
+    const auto [own, own_now] = reach(-40.0, 0);
+    ASSERT_LT(own, 12);  // he does get to the ball's way
+    EXPECT_EQ(mid, mid_early);
+    EXPECT_EQ(own, own_now);
+    EXPECT_LT(mid, own);
+}
+
 TEST(Context, ReachesWithinAgreesWithReachCycles) {
     // The pass and shot checks ask "there within n cycles?" in constant time; the answer
     // must be the search's, for field players and for a goalie in his area (catch reach).

@@ -35,13 +35,19 @@ TEST(Unmark, WithNobodyAroundHomeIsTheSpot) {
 }
 
 TEST(Unmark, AnOpponentInTheLaneMovesTheSpotOutOfIt) {
+    // In our own third, where a pass gives the opponents no cycle of caution (beyond it, with
+    // an opponent anywhere in this lane every spot near home is cut).
     Fixture f;
     chain::State s = f.state();
+    const double x0 = -35.0;
+    s.ball.x += x0;
+    for (chain::Player& p : s.ours) p.pos.x += x0;
     // One opponent on the line holder -> home, two more guarding the spots straight upfield.
-    s.theirs = {f.player(4, 8.0, 0.0), f.player(5, 20.0, 0.0), f.player(6, 22.0, 0.0)};
-    const auto spot = unmarkSpot(s, f.ctx, 9, {15.0, 0.0});
+    s.theirs = {f.player(4, x0 + 8.0, 0.0), f.player(5, x0 + 20.0, 0.0),
+                f.player(6, x0 + 22.0, 0.0)};
+    const auto spot = unmarkSpot(s, f.ctx, 9, {x0 + 15.0, 0.0});
     ASSERT_TRUE(spot);
-    // Off the lane: the pass passes the opponent at (8, 0) at a distance he cannot close.
+    // Off the lane: the pass passes the opponent in it at a distance he cannot close.
     EXPECT_GE(std::fabs(spot->pos.y), 3.0);
     EXPECT_GE(spot->margin, 1);
     // The holder's own pass check agrees the spot is reachable by the ball first.

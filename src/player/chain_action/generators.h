@@ -47,9 +47,9 @@ class Context {
     int receiverCycles(const Player& p, const Vector2D& target) const;
     // The first cycle at which some opponent can reach the ball travelling from `from` with
     // `first_speed` toward `to` (checked at every cycle up to `steps`), or a large number.
-    // Each is credited his staleness, up to kStaleCredit cycles (uncertainty of his position).
-    // A ball that leaves `delay` cycles from now (a kick to prepare it first) gives everyone
-    // that many cycles more.
+    // Each is credited his staleness, up to kStaleCredit cycles (uncertainty of his position),
+    // and, for a pass from beyond our own third, a cycle of caution. A ball that leaves `delay`
+    // cycles from now (a kick to prepare it first) gives everyone that many cycles more.
     int opponentReach(const State& s, const Vector2D& from, const Vector2D& to, double first_speed,
                       int steps, int delay = 0) const;
     // The same along a path already built (ballPath() from `from`, `len` metres along `dir`).
