@@ -370,6 +370,8 @@ def cmd_analyze(argv: List[str]) -> int:
     p.add_argument("--goals", action="store_true",
                    help="list every goal against: where and how the scorers' spell began")
     a = p.parse_args(argv)
+    by_angle = {who: {name: (0, 0) for name in analysis.SHOT_ANGLE_NAMES}
+                for who in ("for", "against")}
     try:
         logs = analysis.game_logs(a.paths)
         rows = []
@@ -382,10 +384,15 @@ def cmd_analyze(argv: List[str]) -> int:
                 ("%s=%.3f" if isinstance(row[k], float) else "%s=%d") % (k, row[k])
                 for k in ANALYSIS_COLUMNS))
             if a.shots:
-                for s in analysis.shots(game):
+                game_shots = analysis.shots(game)
+                for s in game_shots:
                     print("  shot %d %s%d from (%.1f, %.1f) %.2f m/cycle, y at the line %.1f: %s"
                           % (s.cycle, s.side, s.unum, s.x, s.y, s.speed, s.y_at_line,
                              s.outcome))
+                for who, sd in (("for", side), ("against", "r" if side == "l" else "l")):
+                    for name, (n, goals) in analysis.shots_by_angle(game_shots, sd).items():
+                        n0, g0 = by_angle[who][name]
+                        by_angle[who][name] = (n0 + n, g0 + goals)
             if a.goals:
                 for o in analysis.goal_origins(game, side):
                     how = ("after a restart" if o.how == "restart"
@@ -396,6 +403,12 @@ def cmd_analyze(argv: List[str]) -> int:
                                                  how, o.cycles))
     except analysis.LogError as e:
         _die(str(e))
+    if a.shots:
+        # Where the shots came from: the goal's opening angle seen from the shot, in degrees.
+        for who in ("for", "against"):
+            print("shots %s by the goal's opening angle: " % who + " ".join(
+                "%s %d (%d goals)" % (name, n, goals)
+                for name, (n, goals) in by_angle[who].items()))
     print("mean of %d: " % len(rows) + " ".join(
         "%s=%.3f" % (k, sum(r[k] for r in rows) / len(rows)) for k in ANALYSIS_COLUMNS))
     if a.csv:

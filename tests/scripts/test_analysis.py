@@ -136,6 +136,28 @@ class TouchesAndShots(unittest.TestCase):
         self.assertEqual((s[0].x, s[0].y), (40.0, 0.0))
         self.assertAlmostEqual(s[0].y_at_line, 0.28 + 0.26 / 2.65 * 9.68, places=6)
 
+    def test_the_goals_opening_angle_by_hand(self):
+        # From the penalty spot, 11 m straight out: 2 atan(7.01 / 11).
+        self.assertAlmostEqual(analysis.goal_angle("l", 41.5, 0.0), 65.02, places=2)
+        self.assertAlmostEqual(analysis.goal_angle("r", -41.5, 0.0), 65.02, places=2)
+        # From the byline 20 m wide, 1.5 m out: atan(27.01 / 1.5) - atan(12.99 / 1.5).
+        self.assertAlmostEqual(analysis.goal_angle("l", 51.0, -20.0), 3.41, places=2)
+        # The same spot seen by the other side, whose goal is 103.5 m away.
+        self.assertLess(analysis.goal_angle("r", 51.0, -20.0), 8.0)
+
+    def test_shots_by_the_goals_opening_angle(self):
+        def shot(side, x, y, outcome):
+            return analysis.Shot(1, side, 9, x, y, 2.7, 0.0, outcome)
+        shots = [shot("l", 51.0, -20.0, "caught"), shot("l", 51.0, 20.0, "goal"),
+                 shot("l", 36.0, 0.0, "goal"), shot("l", 30.0, 15.0, "saved"),
+                 shot("r", -40.0, 0.0, "goal")]
+        self.assertEqual(analysis.shots_by_angle(shots, "l"),
+                         {"<10": (2, 1), "10-20": (0, 0), "20-35": (1, 0), "35+": (1, 1)})
+        self.assertEqual(analysis.shots_by_angle(shots, "r")["35+"], (1, 1))
+        with Log(scripted_game()) as g:
+            by_l = analysis.shots_by_angle(analysis.shots(g), "l")
+        self.assertEqual(by_l["35+"], (1, 1))  # l9's goal from (40, 0): 58.6 degrees
+
     def test_summary_for_each_side(self):
         with Log(scripted_game()) as g:
             left = analysis.summary(g, "l")
