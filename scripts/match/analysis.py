@@ -342,6 +342,11 @@ def passes(game: Game, side: str, touch_list: Optional[List[Touch]] = None,
     return out
 
 
+def other_side(side: str) -> str:
+    """The other team's side letter (l or r)."""
+    return "r" if side == "l" else "l"
+
+
 def _goal_x(shooter_side: str) -> float:
     """The x of the goal the side attacks (left attacks +x)."""
     return PITCH_HALF_LENGTH if shooter_side == "l" else -PITCH_HALF_LENGTH
@@ -439,7 +444,7 @@ def goal_origins(game: Game, side: str,
     (their first touch after `side`'s last, or after a restart), and how long it took. Against
     helios-base 57 of our 72 goals against in 20 games came from spells begun in our third,
     a median of 20 cycles before the goal."""
-    other = "r" if side == "l" else "l"
+    other = other_side(side)
     sign = 1.0 if side == "l" else -1.0
     ordered = _in_play_order(touches(game) if touch_list is None else touch_list)
     by_cycle = {f.cycle: f for f in game.frames}
@@ -469,7 +474,7 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     third and in the opponent's, touches and tackles, balls lost (turnovers()), possessions
     (possessions()) and the team's depth (team_depth()), the infringements it was called
     for."""
-    other = "r" if side == "l" else "l"
+    other = other_side(side)
     ts = touches(game)
     sh = shots(game, ts)
     sign = 1.0 if side == "l" else -1.0  # x toward the opponent goal

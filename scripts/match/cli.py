@@ -389,7 +389,7 @@ def cmd_analyze(argv: List[str]) -> int:
                     print("  shot %d %s%d from (%.1f, %.1f) %.2f m/cycle, y at the line %.1f: %s"
                           % (s.cycle, s.side, s.unum, s.x, s.y, s.speed, s.y_at_line,
                              s.outcome))
-                for who, sd in (("for", side), ("against", "r" if side == "l" else "l")):
+                for who, sd in (("for", side), ("against", analysis.other_side(side))):
                     for name, (n, goals) in analysis.shots_by_angle(game_shots, sd).items():
                         n0, g0 = by_angle[who][name]
                         by_angle[who][name] = (n0 + n, g0 + goals)
