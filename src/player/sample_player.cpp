@@ -89,8 +89,9 @@ int SamplePlayer::unumOf(const InterceptResult& r) const {
 double SamplePlayer::positioningPower(const Vector2D& target) {
     // A player can sustain a dash of about what his recovery gives back each cycle
     // (stamina_inc_max * recovery); the rest of the tank is for the moments that matter. Those
-    // moments: the ball behind us or near our goal while it is theirs (get goal-side), and
-    // standing offside. Below half a tank we jog until it refills to 80% (hysteresis).
+    // moments: the ball behind us or near our goal while it is theirs (get goal-side),
+    // standing offside, and our attack upfield (Strategy::runsIntoAttack()). Below half a
+    // tank we jog until it refills to 80% (hysteresis).
     const SelfObject& self = world().self();
     const ServerParam& sp = game().server_param;
     const double stamina = self.stamina / sp.stamina_max;
@@ -106,6 +107,10 @@ double SamplePlayer::positioningPower(const Vector2D& target) {
     if (goal_side_needed) return sp.max_dash_power;
     if (!their_ball && self.pos.x > world().offsideLineX() + 0.5) return sp.max_dash_power;
     const double dist = self.pos.dist(target);
+    if (Strategy::runsIntoAttack(strategy_.role(game().unum), !their_ball, ball.pos, self.pos,
+                                 target, stamina)) {
+        return sp.max_dash_power;
+    }
     if (recovering_) return std::max(0.0, inc - 20.0);
     if (dist < 2.0) return std::min(inc, sp.max_dash_power);
     if (!their_ball && ball.pos.x > self.pos.x + 25.0)

@@ -114,6 +114,13 @@ Vector2D Strategy::compactDefence(const std::string& role, const Vector2D& home,
     return Vector2D(std::min(home.x, ball.x + kCompactAhead), home.y);
 }
 
+bool Strategy::runsIntoAttack(const std::string& role, bool our_ball, const Vector2D& ball,
+                              const Vector2D& self, const Vector2D& target, double stamina_share) {
+    if (!our_ball || role == "G" || isDefenderRole(role)) return false;
+    return ball.x > kAttackRunFromX && target.x > self.x + kAttackRunBehind &&
+           stamina_share > kAttackRunStamina;
+}
+
 bool Strategy::teammateOnBall(const WorldModel& wm) {
     const double mine = wm.self().pos.dist(wm.ball().pos);
     for (const PlayerObject* p : wm.teammates()) {

@@ -38,6 +38,17 @@ class Strategy {
     static Vector2D compactDefence(const std::string& role, const Vector2D& home,
                                    const Vector2D& ball);
 
+    // Our attack upfield (the ball ours and beyond kAttackRunFromX): a midfielder or forward
+    // more than kAttackRunBehind metres short of his place runs to it at full power while his
+    // tank is above kAttackRunStamina. At a jog (the dash his recovery gives back) they were
+    // 15-25 m behind a winger at their corner, who held the ball or shot from the byline with
+    // 1.4-1.8 of us in their area (helios-base had 7 there); running, 2.6-2.8.
+    static constexpr double kAttackRunFromX = 15.0;
+    static constexpr double kAttackRunBehind = 3.0;
+    static constexpr double kAttackRunStamina = 0.5;  // share of stamina_max
+    static bool runsIntoAttack(const std::string& role, bool our_ball, const Vector2D& ball,
+                               const Vector2D& self, const Vector2D& target, double stamina_share);
+
     // Whose ball: ours if one of us gets there first (the intercept table), with a cycle of
     // doubt going to them.
     static bool ourBall(const WorldModel& wm);

@@ -315,14 +315,16 @@ TEST(CrossGenerator, AMarkedForwardMeetsTheCrossBeforeHisMarkerButGetsNoPass) {
     Fixture f;
     // From the right byline, our forward near the penalty spot with his marker two metres
     // behind him (the far side from the ball): a pass that stops at his feet lets the marker
-    // in, a firm cross is his first.
+    // in (it is only a risky one), a firm cross is his first.
     State s = f.holding(48.0, 20.0);
     s.offside_x = 50.0;
     s.ours.push_back(f.mate(9, 42.0, 6.0));
     s.theirs.push_back(f.opp(4, 40.5, 4.5));
     s.theirs.push_back(f.opp(1, 51.0, 0.0, true));
     for (const auto& c : run<PassGenerator>(s, f.ctx)) {
-        EXPECT_NE(c.action.to, 9) << "a pass with his marker as near to its end";
+        if (c.action.to == 9) {
+            EXPECT_LT(c.action.success, 1.0) << "a pass with his marker as near to its end";
+        }
     }
     const auto crosses = run<CrossGenerator>(s, f.ctx);
     ASSERT_FALSE(crosses.empty());
@@ -408,6 +410,70 @@ TEST(FieldEvaluator, AShotIsWorthItsChance) {
     EXPECT_LT(long_chance, e.evaluate(s, {}, f.ctx));
 }
 
+// Into their final zone a pass a marker may get to is kept with its chance; the same pass in
+// midfield, where a ball cut out is their counter, is not.
+TEST(PassGenerator, InTheirFinalZoneAContestedPassIsKeptWithItsChance) {
+    Fixture f;
+    auto toNine = [&](double dx) -> std::optional<Candidate> {
+        State s = f.holding(40.0 + dx, -20.0);
+        s.ours.push_back(f.mate(9, 44.0 + dx, -8.0));
+        s.theirs.push_back(f.opp(4, 42.5 + dx, -10.0));
+        for (const auto& c : run<PassGenerator>(s, f.ctx)) {
+            if (c.action.to == 9) return c;
+        }
+        return std::nullopt;
+    };
+    const auto risky = toNine(0.0);
+    ASSERT_TRUE(risky.has_value());
+    EXPECT_LT(risky->action.success, 1.0);
+    EXPECT_GE(risky->action.success, 0.4);
+    EXPECT_GT(risky->action.target.x, 30.0);
+    EXPECT_FALSE(toNine(-40.0).has_value()) << "in midfield the marker cuts it out";
+    // With the marker gone the pass is a sure one.
+    State open = f.holding(40.0, -20.0);
+    open.ours.push_back(f.mate(9, 44.0, -8.0));
+    bool sure = false;
+    for (const auto& c : run<PassGenerator>(open, f.ctx)) {
+        sure = sure || (c.action.to == 9 && c.action.success == 1.0);
+    }
+    EXPECT_TRUE(sure);
+}
+
+// A chain whose pass may fail is worth its chance of what follows, and, failed, their ball
+// where the pass went.
+TEST(FieldEvaluator, AChainThatMayFailIsWorthItsChance) {
+    Fixture f;
+    FieldEvaluator e;
+    State s = f.holding(44.0, -8.0);
+    Action pass{Kind::Pass, 5, 7, {44.0, -8.0}, 2.0, 8, 1};
+    const double sure = e.evaluate(s, {pass}, f.ctx);
+    EXPECT_DOUBLE_EQ(sure, e.evaluateSure(s, {pass}, f.ctx));
+    pass.success = 0.4;
+    const double lost = 44.0 - e.weights().lost_ball_penalty;
+    EXPECT_NEAR(e.evaluate(s, {pass}, f.ctx), 0.4 * sure + 0.6 * lost, 1e-9);
+    // Followed by a shot: the shot's own chance, times the pass's.
+    Action shot{Kind::Shoot, 7, 0, {52.5, 0.0}, 3.0, 4, 1};
+    shot.success = 0.6;
+    const double shot_value = e.evaluateSure(s, {pass, shot}, f.ctx);
+    EXPECT_NEAR(e.evaluate(s, {pass, shot}, f.ctx), 0.4 * shot_value + 0.6 * lost, 1e-9);
+}
+
+// The near-goal bonus counts in full where the goal mouth opens wide, and little by the byline
+// wide of the goal: the ball by their corner flag is worth less than at the penalty spot.
+TEST(FieldEvaluator, TheGoalBonusShrinksWideByTheirByline) {
+    FieldEvaluator e;
+    const double radius = e.weights().goal_bonus_radius;
+    EXPECT_NEAR(e.goalBonus({41.5, 0.0}), radius - 11.0, 1e-9);  // the penalty spot, 65 degrees
+    EXPECT_DOUBLE_EQ(e.goalBonus({0.0, 0.0}), 0.0);
+    // (50, -22): 22.1 m out, the mouth seen at under 5 degrees.
+    const double corner = e.goalBonus({50.0, -22.0});
+    EXPECT_GT(corner, 0.0);
+    EXPECT_LT(corner, 0.2 * (radius - std::hypot(2.5, 22.0)));
+    // Coming in from there toward the goal is worth more with every step.
+    EXPECT_LT(corner, e.goalBonus({47.0, -17.0}));
+    EXPECT_LT(e.goalBonus({47.0, -17.0}), e.goalBonus({45.0, -12.0}));
+}
+
 TEST(FieldEvaluator, OffensiveRiskFallsWithTheOpponentsDistance) {
     Fixture f;
     FieldEvaluator e;
@@ -437,6 +503,27 @@ TEST(FieldEvaluator, HoldingAgainCostsTheHoldPenalty) {
     EXPECT_DOUBLE_EQ(e.evaluate(s, {dribble}, f.ctx), dribbled);  // only chains that hold first
     EXPECT_DOUBLE_EQ(e.evaluate(s, {dribble, hold}, f.ctx),
                      e.evaluate(s, {dribble, dribble}, f.ctx));
+}
+
+// Our winger by their corner flag, unpressed, a forward in the area with a marker at his side:
+// the pass in may fail, and scores below keeping the ball there until the shot after it is
+// found. States in their area are expanded first, so the search finds it with the budget it
+// has.
+TEST(ChainSearch, FromTheirCornerThePassIntoTheAreaIsFollowedByTheShot) {
+    Fixture f;
+    State s = f.holding(50.0, -22.0);
+    s.ours.push_back(f.mate(9, 45.5, -9.5));
+    s.theirs.push_back(f.opp(3, 44.5, -11.0));       // his marker
+    s.theirs.push_back(f.opp(1, 51.6, -6.0, true));  // at his near post
+    s.theirs.push_back(f.opp(4, 42.0, -3.0));
+    s.theirs.push_back(f.opp(5, 45.0, 3.0));
+    s.offside_x = 45.0;
+    ChainSearch search;
+    const auto r = search.search(s, f.ctx);
+    ASSERT_GE(r.path.size(), 2u);
+    EXPECT_EQ(r.path.front().to, 9) << kindName(r.path.front().kind);
+    EXPECT_LT(r.path.front().success, 1.0);
+    EXPECT_EQ(r.path[1].kind, Kind::Shoot);
 }
 
 TEST(ChainSearch, PressedInMidfieldItPassesToTheFreeForward) {
@@ -670,12 +757,51 @@ TEST(RootState, APlayerOfUnknownTeamNearTheBallIsPlannedAgainst) {
     const WorldModel wm = test::makeWorld(sc);
     EXPECT_TRUE(wm.opponents().empty()) << "neither is known to be theirs";
     const State s = rootState(wm);
-    ASSERT_EQ(s.theirs.size(), 1u);
-    EXPECT_DOUBLE_EQ(s.theirs[0].pos.x, -1.0);
-    EXPECT_EQ(s.theirs[0].unum, 0);
-    ASSERT_NE(s.theirs[0].type, nullptr);
+    ASSERT_EQ(s.theirs.size(), 2u) << "him, and their goalie, unseen, where goalies stand";
+    const auto felt =
+        std::find_if(s.theirs.begin(), s.theirs.end(), [](const Player& o) { return !o.goalie; });
+    ASSERT_NE(felt, s.theirs.end());
+    EXPECT_DOUBLE_EQ(felt->pos.x, -1.0);
+    EXPECT_EQ(felt->unum, 0);
+    ASSERT_NE(felt->type, nullptr);
     EXPECT_TRUE(oneKickPressed(wm)) << "1.5 m from the ball: one kick only";
     EXPECT_TRUE(s.one_kick);
+}
+
+TEST(RootState, AnUnseenGoalieIsPlannedAgainstWhereGoaliesStand) {
+    // By their byline, nobody of theirs seen: their goalie is put 6.5 m out on the line from
+    // the goal centre to the ball.
+    test::Scene sc;
+    sc.self_pos = {47.5, -20.0};
+    sc.ball = {48.0, -20.2};
+    const WorldModel wm = test::makeWorld(sc);
+    const State s = rootState(wm);
+    ASSERT_EQ(s.theirs.size(), 1u);
+    const Player& ghost = s.theirs[0];
+    EXPECT_TRUE(ghost.goalie);
+    ASSERT_NE(ghost.type, nullptr);
+    const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
+    EXPECT_NEAR(ghost.pos.dist(goal), kUnseenGoalieOut, 1e-9);
+    EXPECT_NEAR((ghost.pos - goal).th().degree(), (sc.ball - goal).th().degree(), 1e-6);
+    EXPECT_NEAR(unseenGoaliePosition({51.5, 1.0}).dist(goal), 0.5 * std::hypot(1.0, 1.0), 1e-9);
+    // From there a shot at an empty goal was a clear chance; with him in, there is none worth
+    // much, and from the middle the corners are still open.
+    const Context ctx(wm.game().server_param);
+    State empty = s;
+    empty.theirs.clear();
+    EXPECT_DOUBLE_EQ(bestChance(run<ShootGenerator>(empty, ctx), 0.0, 10.0), 0.85);
+    const double byline = bestChance(run<ShootGenerator>(s, ctx), 0.0, 10.0);
+    EXPECT_LT(byline, 0.3);
+    test::Scene mid = sc;
+    mid.self_pos = {37.5, 0.0};
+    mid.ball = {38.0, 0.0};
+    const State m = rootState(test::makeWorld(mid));
+    EXPECT_GT(bestChance(run<ShootGenerator>(m, ctx), 0.0, 10.0), byline);
+    // A goalie we have seen is the one planned against: no second one.
+    sc.opponents.push_back({{50.0, -3.0}, {}, 180.0, true});
+    const State seen = rootState(test::makeWorld(sc));
+    ASSERT_EQ(seen.theirs.size(), 1u);
+    EXPECT_NEAR(seen.theirs[0].pos.dist({50.0, -3.0}), 0.0, 0.5);
 }
 
 TEST(RootState, ATeammateOnTheBallPlansWithoutOurKickLimits) {

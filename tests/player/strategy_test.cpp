@@ -32,6 +32,28 @@ TEST(CompactDefence, TheBackFiveAndABallInTheirHalfAreLeftToTheFormation) {
     EXPECT_EQ(Strategy::compactDefence("CF", {20.0, 0.0}, {5.0, 0.0}), Vector2D(20.0, 0.0));
 }
 
+TEST(AttackRun, MidfieldersAndForwardsBehindTheirPlacesRunWhenWeAttackUpfield) {
+    const Vector2D ball(40.0, 22.0);  // our winger at their corner
+    const Vector2D self(24.0, -3.0), target(47.0, -5.0);
+    for (const char* role : {"OH", "SH", "SF", "CF"}) {
+        EXPECT_TRUE(Strategy::runsIntoAttack(role, true, ball, self, target, 0.9)) << role;
+    }
+    // Not the back five, nor while the ball is theirs.
+    for (const char* role : {"G", "CB", "SB", "DH"}) {
+        EXPECT_FALSE(Strategy::runsIntoAttack(role, true, ball, self, target, 0.9)) << role;
+    }
+    EXPECT_FALSE(Strategy::runsIntoAttack("CF", false, ball, self, target, 0.9));
+    // Nor with the ball short of kAttackRunFromX, nor nearly there, nor on half a tank.
+    const Vector2D midfield(Strategy::kAttackRunFromX - 1.0, 0.0);
+    EXPECT_FALSE(Strategy::runsIntoAttack("CF", true, midfield, self, target, 0.9));
+    const Vector2D close(target.x - Strategy::kAttackRunBehind + 0.5, target.y);
+    EXPECT_FALSE(Strategy::runsIntoAttack("CF", true, ball, close, target, 0.9));
+    EXPECT_FALSE(Strategy::runsIntoAttack("CF", true, ball, self, target,
+                                          Strategy::kAttackRunStamina - 0.01));
+    EXPECT_TRUE(Strategy::runsIntoAttack("CF", true, ball, self, target,
+                                         Strategy::kAttackRunStamina + 0.01));
+}
+
 TEST(Situation, OurFreeKickInOurAreaTakesTheGoalieCatchFormation) {
     const Strategy strategy;
     test::Scene s;

@@ -17,7 +17,18 @@ struct Node {
     State state;
     std::vector<Action> path;
     double value;
+    double priority;  // the order of expansion
 };
+
+// A state with one of us on the ball in their penalty area is expanded before any other: what
+// it is worth is the shot that may follow, which only its expansion finds (a pass there that
+// may fail scores below a hold by the corner flag until then).
+constexpr double kTheirAreaFirst = 1000.0;
+double priority(const Node& n) {
+    const bool in_their_area =
+        n.state.holder != 0 && ServerParam::inOurPenaltyArea(-n.state.ball.x, n.state.ball.y);
+    return n.value + (in_their_area ? kTheirAreaFirst : 0.0);
+}
 }  // namespace
 
 ChainSearch::ChainSearch(std::vector<std::unique_ptr<Generator>> generators,
@@ -29,9 +40,10 @@ ChainSearch::ChainSearch() : ChainSearch(defaultGenerators(), FieldEvaluator(), 
 ChainSearch::Result ChainSearch::search(const State& root, const Context& ctx) const {
     const double start = threadMs();
     Result best;
-    auto cmp = [](const Node& a, const Node& b) { return a.value < b.value; };
+    auto cmp = [](const Node& a, const Node& b) { return a.priority < b.priority; };
     std::priority_queue<Node, std::vector<Node>, decltype(cmp)> open(cmp);
-    open.push({root, {}, evaluator_.evaluate(root, {}, ctx)});
+    const double root_value = evaluator_.evaluate(root, {}, ctx);
+    open.push({root, {}, root_value, root_value});
     std::vector<Candidate> candidates;
     const long work0 = ctx.work();
     while (!open.empty() && best.nodes < options_.max_nodes) {
@@ -51,12 +63,13 @@ ChainSearch::Result ChainSearch::search(const State& root, const Context& ctx) c
             if (node.path.empty() && move && c.action.safety_margin < ctx.firstMoveMargin()) {
                 continue;
             }
-            Node child{std::move(c.result), node.path, 0.0};
+            Node child{std::move(c.result), node.path, 0.0, 0.0};
             // The one-kick limits are the root's ball position's.
             child.state.one_kick = false;
             child.state.kick_speed_known = false;
             child.path.push_back(c.action);
             child.value = evaluator_.evaluate(child.state, child.path, ctx);
+            child.priority = priority(child);
             ++best.nodes;
             if (child.value > best.value) {
                 best.value = child.value;

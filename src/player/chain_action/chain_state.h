@@ -91,7 +91,7 @@ struct Action {
     Vector2D target;           // where the ball goes (receive point, dribble end, goal point)
     double first_speed = 0.0;  // ball speed right after the kick (0 for hold)
     int duration = 0;          // cycles until the receiver controls the ball
-    int safety_margin = 0;     // cycles the fastest opponent arrives after (≥ 1 to be generated)
+    int safety_margin = 0;     // cycles the fastest opponent arrives after (0: a risky pass)
     double success = 1.0;      // the chance it comes off (a shot's: shotChance())
     double cost = 0.0;         // taken off the chain's value (a dribble that turns first)
 };

@@ -1,6 +1,7 @@
 #include "chain_action/field_evaluator.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ss2d::chain {
 
@@ -14,16 +15,42 @@ double FieldEvaluator::offensiveRisk(const State& s, const Context& ctx) const {
                                                      : 0.0;
 }
 
+double FieldEvaluator::goalBonus(const Vector2D& ball) const {
+    const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
+    const double bonus = std::max(0.0, w_.goal_bonus_radius - ball.dist(goal));
+    if (bonus <= 0.0) return 0.0;
+    const double half = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH;
+    const double dx = ServerParam::PITCH_HALF_LENGTH - ball.x;
+    const double opening =
+        std::fabs(std::atan2(half - ball.y, dx) - std::atan2(-half - ball.y, dx)) * 180.0 / M_PI;
+    return bonus * std::min(1.0, opening / w_.full_bonus_angle);
+}
+
 double FieldEvaluator::evaluate(const State& s, const std::vector<Action>& path,
                                 const Context& ctx) const {
+    // A chain with actions that may fail (Action::success < 1) is worth what it leads to as
+    // often as it comes off, and, each time it fails, a ball of theirs where it failed.
+    const bool shot = !path.empty() && path.back().kind == Kind::Shoot;
+    double reach = 1.0;
+    double lost = 0.0;
+    for (std::size_t i = 0; i + (shot ? 1 : 0) < path.size(); ++i) {
+        const Action& a = path[i];
+        if (a.success >= 1.0) continue;
+        lost += reach * (1.0 - a.success) * (a.target.x - w_.lost_ball_penalty);
+        reach *= a.success;
+    }
+    return reach * evaluateSure(s, path, ctx) + lost;
+}
+
+double FieldEvaluator::evaluateSure(const State& s, const std::vector<Action>& path,
+                                    const Context& ctx) const {
     const bool shot = !path.empty() && path.back().kind == Kind::Shoot;
     if (shot) {
         const double p = path.back().success;
         return w_.goal_value * p + w_.missed_shot_value * (1.0 - p) -
                w_.per_action * static_cast<double>(path.size());
     }
-    const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
-    double v = s.ball.x + std::max(0.0, w_.goal_bonus_radius - s.ball.dist(goal));
+    double v = s.ball.x + goalBonus(s.ball);
     if (s.holder == 0) {
         v -= w_.lost_ball_penalty;
     } else {

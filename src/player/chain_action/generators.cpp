@@ -35,6 +35,16 @@ constexpr double kOwnAreaPassMargin = 3.0;  // no pass is received this close to
 // (firstMoveMargin()).
 constexpr int kPassCaution = 1;
 constexpr double kPassCautionFromX = -17.5;
+// A pass received beyond kRiskyPassFromX that fails the rule above is still planned when no
+// opponent gets to its way more than 2 cycles before the ball (his dash table, a turn first),
+// at the chance of kRiskyPassChance[lead + 1], lead being how many cycles before it the
+// earliest does (-1: a cycle after). The chances are what passes with that lead came to in
+// 10 games of helios-base against itself and 20 of ours (true positions from the .rcg): lead
+// -1 83%, 0 74%, 1 42%, 2 42% of helios-base's from beyond x = 30; into the area 57%, 62%,
+// 40%, 35%. Into their area helios-base made 3.2 passes a game; we made 0.25 under the rule
+// alone.
+constexpr double kRiskyPassFromX = 30.0;
+constexpr std::array<double, 4> kRiskyPassChance = {0.85, 0.7, 0.45, 0.4};
 constexpr double kShotRange = 30.0;  // metres from the goal centre
 constexpr int kShotReaction = 1;     // cycles before anyone reacts to a shot
 // A shot's chance by the goalie's lead at its path (shotChance()): beyond 1 cycle late he
@@ -97,6 +107,20 @@ bool needsTwoKicks(const State& s, double v0, const Vector2D& to) {
 }
 
 }  // namespace
+
+double riskyPassChance(const State& s, const Context& ctx, const Vector2D& to, double first_speed,
+                       int cycles, int delay) {
+    const int caution = s.ball.x > kPassCautionFromX ? kPassCaution : 0;
+    for (std::size_t i = 0; i < kRiskyPassChance.size(); ++i) {
+        // opponentReach() with every opponent given i + caution cycles fewer: lead i - 1.
+        const int lead = static_cast<int>(i);
+        if (ctx.opponentReach(s, s.ball, to, first_speed, cycles, delay - lead - caution) >
+            cycles) {
+            return kRiskyPassChance[i];
+        }
+    }
+    return 0.0;
+}
 
 std::string kindName(Kind k) {
     switch (k) {
@@ -293,20 +317,32 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n, delay);
                 tried = true;
                 const bool safe_as_seen = opp > n;
+                bool lane_blind = false;
                 if (s.time == 0 && s.view_known && dist > kBlindLaneMinPass &&
                     s.dir_unseen.meanAround((pt.pos - s.ball).th().degree(), 15.0) >=
                         kBlindLaneCycles) {
                     // Down a lane nobody has looked at lately stands, as often as not, a man
                     // we do not know: no long pass, a short one with less margin.
                     opp = dist > kBlindLaneMaxPass ? 0 : opp - kBlindLanePenalty;
+                    lane_blind = true;
                 }
+                // Into their final zone a pass one of them may get to is still worth its
+                // chance: lost there, it is far from our goal.
+                double success = 1.0;
                 if (opp <= n) {
-                    blind = blind || safe_as_seen;
-                    break;  // slower passes only get worse
+                    success = !lane_blind && pt.pos.x > kRiskyPassFromX
+                                  ? riskyPassChance(s, ctx, pt.pos, *v0, n, delay)
+                                  : 0.0;
+                    if (success <= 0.0) {
+                        blind = blind || safe_as_seen;
+                        break;  // slower passes only get worse
+                    }
+                    opp = n;  // contested: a margin of 0
                 }
                 kept = true;
                 Candidate c;
                 c.action = {pt.kind, s.holder, r.unum, pt.pos, *v0, n + 1 + delay, opp - n};
+                c.action.success = success;
                 c.result = s;
                 c.result.ball = pt.pos;
                 c.result.holder = r.unum;

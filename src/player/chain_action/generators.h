@@ -114,12 +114,19 @@ class Generator {
 // space behind the defence). The ball's first speed makes it arrive slow enough to control; a
 // pass is kept only if every opponent arrives later than the receiver on every cycle of the
 // ball's path, and the receiver is there a cycle or two before the ball. None goes to our
-// goalie or ends in or near our penalty area.
+// goalie or ends in or near our penalty area. Received in their final zone (x > 30), a pass
+// that fails that rule is kept with its chance (Action::success, riskyPassChance()).
 class PassGenerator final : public Generator {
   public:
     const char* name() const override { return "pass"; }
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
+
+// The chance of a pass from s.ball to `to` (first speed, cycles to get there, cycles before it
+// leaves) that some opponent may get to: by how many cycles before the ball the earliest gets
+// to its way, 0.85 (a cycle after it) down to 0.4 (2 before); 0 when one is earlier still.
+double riskyPassChance(const State& s, const Context& ctx, const Vector2D& to, double first_speed,
+                       int cycles, int delay);
 
 // Short dribbles: the holder pushes the ball ahead and runs after it, in several directions
 // (3 m, or 6 m when he already faces that way).

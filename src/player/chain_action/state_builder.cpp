@@ -1,5 +1,7 @@
 #include "chain_action/state_builder.h"
 
+#include <algorithm>
+
 #include "physics/kick_model.h"
 
 namespace ss2d::chain {
@@ -13,6 +15,14 @@ bool oneKickPressed(const WorldModel& wm) {
             return true;
     }
     return false;
+}
+
+Vector2D unseenGoaliePosition(const Vector2D& ball) {
+    const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
+    const Vector2D to_ball = ball - goal;
+    const double d = to_ball.r();
+    if (d < 1e-6) return goal;
+    return goal + to_ball * (std::min(kUnseenGoalieOut, 0.5 * d) / d);
 }
 
 State rootState(const WorldModel& wm, int max_pos_count) {
@@ -60,6 +70,17 @@ State rootState(const WorldModel& wm, int max_pos_count) {
         if (p->pos_count > max_pos_count) continue;
         s.theirs.push_back(
             {p->unum, p->pos, opponentType(p->type), p->goalie, p->pos_count, std::nullopt, {}});
+    }
+    const bool goalie_known =
+        std::any_of(s.theirs.begin(), s.theirs.end(), [](const Player& o) { return o.goalie; });
+    if (!goalie_known) {
+        s.theirs.push_back({0,
+                            unseenGoaliePosition(s.ball),
+                            opponentType(0),
+                            true,
+                            max_pos_count,
+                            std::nullopt,
+                            {}});
     }
     for (const PlayerObject& p : wm.players()) {
         if (p.side != Side::Neutral || p.pos_count > kUnknownMaxCount ||

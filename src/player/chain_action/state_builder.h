@@ -19,8 +19,19 @@ bool oneKickPressed(const WorldModel& wm);
 constexpr double kUnknownNearBall = 15.0;
 constexpr int kUnknownMaxCount = 3;
 
+// Their goalie not seen within max_pos_count cycles is planned against where goalies stand: on
+// the line from their goal centre to the ball, kUnseenGoalieOut metres out (half as far for a
+// ball nearer than twice that). Helios-base's stood 6.3-6.9 m out, within 10 degrees of that
+// line, half the time. Left out, every shot was as good as one at an empty goal: all of ours
+// in two games were taken with him unseen, from the byline as readily as from the middle, and
+// of our 24 shots from under 16 m in 40 games with passes into their area (the risky pass),
+// 18 were taken with him (in the .rcg) at the ball's path a cycle or more before it.
+constexpr double kUnseenGoalieOut = 6.5;
+Vector2D unseenGoaliePosition(const Vector2D& ball);
+
 // The planner's root state from the world model: the ball, us as the holder, the teammates and
-// opponents the model has seen recently, and the unknown players near the ball as opponents.
+// opponents the model has seen recently (their goalie, unseen, where he stands), and the
+// unknown players near the ball as opponents.
 State rootState(const WorldModel& wm, int max_pos_count = 10);
 
 // The same picture with a teammate `holder` on the ball at `ball` (what he may do, for the
