@@ -24,7 +24,7 @@ struct Node {
 // it is worth is the shot that may follow, which only its expansion finds (a pass there that
 // may fail scores below a hold by the corner flag until then).
 constexpr double kTheirAreaFirst = 1000.0;
-double priority(const Node& n) {
+double expansionPriority(const Node& n) {
     const bool in_their_area =
         n.state.holder != 0 && ServerParam::inOurPenaltyArea(-n.state.ball.x, n.state.ball.y);
     return n.value + (in_their_area ? kTheirAreaFirst : 0.0);
@@ -69,7 +69,7 @@ ChainSearch::Result ChainSearch::search(const State& root, const Context& ctx) c
             child.state.kick_speed_known = false;
             child.path.push_back(c.action);
             child.value = evaluator_.evaluate(child.state, child.path, ctx);
-            child.priority = priority(child);
+            child.priority = expansionPriority(child);
             ++best.nodes;
             if (child.value > best.value) {
                 best.value = child.value;

@@ -19,6 +19,7 @@ double FieldEvaluator::goalBonus(const Vector2D& ball) const {
     const Vector2D goal(ServerParam::PITCH_HALF_LENGTH, 0.0);
     const double bonus = std::max(0.0, w_.goal_bonus_radius - ball.dist(goal));
     if (bonus <= 0.0) return 0.0;
+    // The value's shape, not physics: the default goal mouth (the evaluator has no parameters).
     const double half = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH;
     const double dx = ServerParam::PITCH_HALF_LENGTH - ball.x;
     const double opening =
