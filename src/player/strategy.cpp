@@ -107,16 +107,20 @@ bool Strategy::isDefenderRole(const std::string& role) {
     return role == "CB" || role == "SB" || role == "DH";
 }
 
+bool Strategy::isUpfieldRole(const std::string& role) {
+    // The reader accepts only the eight roles: the rest are midfielders and forwards.
+    return role != "G" && !isDefenderRole(role);
+}
+
 Vector2D Strategy::compactDefence(const std::string& role, const Vector2D& home,
                                   const Vector2D& ball) {
-    // The reader accepts only the eight roles: the rest are midfielders and forwards.
-    if (role == "G" || isDefenderRole(role) || ball.x >= 0.0) return home;
+    if (!isUpfieldRole(role) || ball.x >= 0.0) return home;
     return Vector2D(std::min(home.x, ball.x + kCompactAhead), home.y);
 }
 
 bool Strategy::runsIntoAttack(const std::string& role, bool our_ball, const Vector2D& ball,
                               const Vector2D& self, const Vector2D& target, double stamina_share) {
-    if (!our_ball || role == "G" || isDefenderRole(role)) return false;
+    if (!our_ball || !isUpfieldRole(role)) return false;
     return ball.x > kAttackRunFromX && target.x > self.x + kAttackRunBehind &&
            stamina_share > kAttackRunStamina;
 }

@@ -28,6 +28,8 @@ class Strategy {
 
     // Back line and holding midfield (CB, SB, DH): they keep goal-side of the attackers.
     static bool isDefenderRole(const std::string& role);
+    // A midfielder or forward: neither the goalie nor a defender.
+    static bool isUpfieldRole(const std::string& role);
 
     // Defending in our half, a midfielder or forward (roles OH, SH, SF, CF) stands no more than
     // kCompactAhead metres upfield of the ball, whatever the formation says: the balls our

@@ -23,7 +23,7 @@ double FieldEvaluator::goalBonus(const Vector2D& ball) const {
     const double half = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH;
     const double dx = ServerParam::PITCH_HALF_LENGTH - ball.x;
     const double opening =
-        std::fabs(std::atan2(half - ball.y, dx) - std::atan2(-half - ball.y, dx)) * 180.0 / M_PI;
+        std::fabs(AngleDeg::atan2_deg(half - ball.y, dx) - AngleDeg::atan2_deg(-half - ball.y, dx));
     return bonus * std::min(1.0, opening / w_.full_bonus_angle);
 }
 

@@ -111,11 +111,14 @@ bool needsTwoKicks(const State& s, double v0, const Vector2D& to) {
 double riskyPassChance(const State& s, const Context& ctx, const Vector2D& to, double first_speed,
                        int cycles, int delay) {
     const int caution = s.ball.x > kPassCautionFromX ? kPassCaution : 0;
+    const double len = s.ball.dist(to);
+    const Vector2D dir = len > 1e-9 ? (to - s.ball) / len : Vector2D(1, 0);
+    // The same way at every level: built once.
+    const std::vector<Vector2D> path = ctx.ballPath(s.ball, dir, len, first_speed, cycles);
     for (std::size_t i = 0; i < kRiskyPassChance.size(); ++i) {
         // opponentReach() with every opponent given i + caution cycles fewer: lead i - 1.
         const int lead = static_cast<int>(i);
-        if (ctx.opponentReach(s, s.ball, to, first_speed, cycles, delay - lead - caution) >
-            cycles) {
+        if (ctx.opponentReach(s, s.ball, dir, len, path, delay - lead - caution) > cycles) {
             return kRiskyPassChance[i];
         }
     }
