@@ -372,6 +372,8 @@ def cmd_analyze(argv: List[str]) -> int:
     a = p.parse_args(argv)
     by_angle = {who: {name: (0, 0) for name in analysis.SHOT_ANGLE_NAMES}
                 for who in ("for", "against")}
+    by_setup = {who: {name: (0, 0) for name in analysis.SHOT_SETUPS}
+                for who in ("for", "against")}
     try:
         logs = analysis.game_logs(a.paths)
         rows = []
@@ -384,15 +386,20 @@ def cmd_analyze(argv: List[str]) -> int:
                 ("%s=%.3f" if isinstance(row[k], float) else "%s=%d") % (k, row[k])
                 for k in ANALYSIS_COLUMNS))
             if a.shots:
-                game_shots = analysis.shots(game)
+                game_touches = analysis.touches(game)
+                game_shots = analysis.shots(game, game_touches)
                 for s in game_shots:
-                    print("  shot %d %s%d from (%.1f, %.1f) %.2f m/cycle, y at the line %.1f: %s"
-                          % (s.cycle, s.side, s.unum, s.x, s.y, s.speed, s.y_at_line,
-                             s.outcome))
+                    print("  shot %d %s%d from (%.1f, %.1f) %.2f m/cycle, y at the line %.1f, "
+                          "%s: %s" % (s.cycle, s.side, s.unum, s.x, s.y, s.speed, s.y_at_line,
+                                      analysis.shot_setup(s, game_touches), s.outcome))
                 for who, sd in (("for", side), ("against", analysis.other_side(side))):
                     for name, (n, goals) in analysis.shots_by_angle(game_shots, sd).items():
                         n0, g0 = by_angle[who][name]
                         by_angle[who][name] = (n0 + n, g0 + goals)
+                    for name, (n, goals) in analysis.shots_by_setup(game_shots, game_touches,
+                                                                    sd).items():
+                        n0, g0 = by_setup[who][name]
+                        by_setup[who][name] = (n0 + n, g0 + goals)
             if a.goals:
                 for o in analysis.goal_origins(game, side):
                     how = ("after a restart" if o.how == "restart"
@@ -409,6 +416,11 @@ def cmd_analyze(argv: List[str]) -> int:
             print("shots %s by the goal's opening angle: " % who + " ".join(
                 "%s %d (%d goals)" % (name, n, goals)
                 for name, (n, goals) in by_angle[who].items()))
+        # How the shooter came by the ball (analysis.shot_setup()).
+        for who in ("for", "against"):
+            print("shots %s by how the shooter got the ball: " % who + ", ".join(
+                "%s %d (%d goals)" % (name, n, goals)
+                for name, (n, goals) in by_setup[who].items()))
     print("mean of %d: " % len(rows) + " ".join(
         "%s=%.3f" % (k, sum(r[k] for r in rows) / len(rows)) for k in ANALYSIS_COLUMNS))
     if a.csv:

@@ -158,6 +158,50 @@ class TouchesAndShots(unittest.TestCase):
             by_l = analysis.shots_by_angle(analysis.shots(g), "l")
         self.assertEqual(by_l["35+"], (1, 1))  # l9's goal from (40, 0): 58.6 degrees
 
+    def test_how_the_shooter_got_the_ball(self):
+        def t(cycle, side, unum, x, y, kind="kick"):
+            return analysis.Touch(cycle, side, unum, kind, x, y)
+
+        def shot(cycle, side, unum, outcome="goal"):
+            return analysis.Shot(cycle, side, unum, 40.0, 0.0, 2.7, 0.0, outcome)
+        # l7 cuts it back from 4.5 m off their goal line, 15 m wide; l9 shoots on his first
+        # touch, then on his second (a cycle to control it), then after three cycles with it.
+        cut_back = [t(2, "l", 7, 48.0, -15.0), t(5, "l", 9, 40.0, 0.0)]
+        self.assertEqual(analysis.shot_setup(shot(5, "l", 9), cut_back), "first-time, cut-back")
+        controlled = cut_back + [t(7, "l", 9, 40.5, 0.0)]
+        self.assertEqual(analysis.shot_setup(shot(7, "l", 9), controlled),
+                         "first-time, cut-back")
+        carried = cut_back + [t(8, "l", 9, 41.0, 0.0)]
+        self.assertEqual(analysis.shot_setup(shot(8, "l", 9), carried), "pass, then on")
+        # From 22 m out, or from by the goal line but in front of the goal: no cut-back.
+        self.assertEqual(analysis.shot_setup(shot(5, "l", 9),
+                                             [t(2, "l", 7, 30.0, -15.0), t(5, "l", 9, 40, 0)]),
+                         "first-time, other pass")
+        self.assertEqual(analysis.shot_setup(shot(5, "l", 9),
+                                             [t(2, "l", 7, 48.0, -5.0), t(5, "l", 9, 40, 0)]),
+                         "first-time, other pass")
+        # The right side attacks x = -52.5.
+        self.assertEqual(analysis.shot_setup(shot(5, "r", 9),
+                                             [t(2, "r", 7, -48.0, 15.0), t(5, "r", 9, -40, 0)]),
+                         "first-time, cut-back")
+        # Won off them, a teammate's tackle, or nobody before him: his own ball.
+        for before in (t(2, "r", 4, 39.0, 0.0), t(2, "l", 7, 48.0, -15.0, "tackle")):
+            self.assertEqual(analysis.shot_setup(shot(5, "l", 9), [before, t(5, "l", 9, 40, 0)]),
+                             "own ball")
+        self.assertEqual(analysis.shot_setup(shot(5, "l", 9), [t(5, "l", 9, 40, 0)]), "own ball")
+        # Counted by side, with the goals.
+        shots = [shot(5, "l", 9), shot(5, "l", 9, "saved")]
+        by = analysis.shots_by_setup(shots, cut_back, "l")
+        self.assertEqual(by["first-time, cut-back"], (2, 1))
+        self.assertEqual(sum(n for n, _ in by.values()), 2)
+        self.assertEqual(sum(n for n, _ in analysis.shots_by_setup(shots, cut_back,
+                                                                    "r").values()), 0)
+        with Log(scripted_game()) as g:
+            tl = analysis.touches(g)
+            setups = [analysis.shot_setup(s, tl) for s in analysis.shots(g, tl)]
+        # l9's shot is the first touch of the game; r9's follows l3's kick.
+        self.assertEqual(setups, ["own ball", "own ball"])
+
     def test_summary_for_each_side(self):
         with Log(scripted_game()) as g:
             left = analysis.summary(g, "l")
