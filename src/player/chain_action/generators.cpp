@@ -108,13 +108,10 @@ bool needsTwoKicks(const State& s, double v0, const Vector2D& to) {
 
 }  // namespace
 
-double riskyPassChance(const State& s, const Context& ctx, const Vector2D& to, double first_speed,
-                       int cycles, int delay) {
+double riskyPassChance(const State& s, const Context& ctx, const Vector2D& dir, double len,
+                       const std::vector<Vector2D>& path, int delay) {
     const int caution = s.ball.x > kPassCautionFromX ? kPassCaution : 0;
-    const double len = s.ball.dist(to);
-    const Vector2D dir = len > 1e-9 ? (to - s.ball) / len : Vector2D(1, 0);
-    // The same way at every level: built once.
-    const std::vector<Vector2D> path = ctx.ballPath(s.ball, dir, len, first_speed, cycles);
+    const int cycles = static_cast<int>(path.size());
     for (std::size_t i = 0; i < kRiskyPassChance.size(); ++i) {
         // opponentReach() with every opponent given i + caution cycles fewer: lead i - 1.
         const int lead = static_cast<int>(i);
@@ -317,7 +314,10 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 if (s.one_kick && two_kicks) continue;
                 if (*v0 * ball.decayPow(n) > kMaxArrivalSpeed) continue;
                 const int delay = two_kicks ? 1 : 0;
-                int opp = ctx.opponentReach(s, s.ball, pt.pos, *v0, n, delay);
+                // The ball's way, built once for the rule and for a risky pass's chance.
+                const Vector2D dir = (pt.pos - s.ball) / dist;
+                const std::vector<Vector2D> path = ctx.ballPath(s.ball, dir, dist, *v0, n);
+                int opp = ctx.opponentReach(s, s.ball, dir, dist, path, delay);
                 tried = true;
                 const bool safe_as_seen = opp > n;
                 bool lane_blind = false;
@@ -334,7 +334,7 @@ void PassGenerator::generate(const State& s, const Context& ctx,
                 double success = 1.0;
                 if (opp <= n) {
                     success = !lane_blind && pt.pos.x > kRiskyPassFromX
-                                  ? riskyPassChance(s, ctx, pt.pos, *v0, n, delay)
+                                  ? riskyPassChance(s, ctx, dir, dist, path, delay)
                                   : 0.0;
                     if (success <= 0.0) {
                         blind = blind || safe_as_seen;

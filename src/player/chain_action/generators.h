@@ -122,11 +122,12 @@ class PassGenerator final : public Generator {
     void generate(const State& s, const Context& ctx, std::vector<Candidate>& out) const override;
 };
 
-// The chance of a pass from s.ball to `to` (first speed, cycles to get there, cycles before it
-// leaves) that some opponent may get to: by how many cycles before the ball the earliest gets
-// to its way, 0.85 (a cycle after it) down to 0.4 (2 before); 0 when one is earlier still.
-double riskyPassChance(const State& s, const Context& ctx, const Vector2D& to, double first_speed,
-                       int cycles, int delay);
+// The chance of a pass from s.ball along the unit vector `dir` for `len` metres, its ball at
+// `path` (Context::ballPath(), a point a cycle), leaving `delay` cycles late, that some
+// opponent may get to: by how many cycles before the ball the earliest gets to its way, 0.85
+// (a cycle after it) down to 0.4 (2 before); 0 when one is earlier still.
+double riskyPassChance(const State& s, const Context& ctx, const Vector2D& dir, double len,
+                       const std::vector<Vector2D>& path, int delay);
 
 // Short dribbles: the holder pushes the ball ahead and runs after it, in several directions
 // (3 m, or 6 m when he already faces that way).
