@@ -427,7 +427,11 @@ def shot_setup(shot: Shot, touch_list: List[Touch]) -> str:
     whether he shot first time and the pass came back from by the byline; "own ball" when he
     won it from them or a loose ball (or dribbled from a restart). Against helios-base (40
     games) 30 of the 45 goals it scored from under 16 m were first-time shots after a pass."""
-    ordered = _in_play_order(touch_list)
+    return _setup_in(shot, _in_play_order(touch_list))
+
+
+def _setup_in(shot: Shot, ordered: List[Touch]) -> str:
+    """shot_setup() over touches already in play order."""
     i = next((k for k, t in enumerate(ordered)
               if t.cycle == shot.cycle and t.side == shot.side and t.unum == shot.unum), None)
     if i is None:
@@ -453,10 +457,11 @@ def shots_by_setup(shot_list: Sequence[Shot], touch_list: List[Touch],
                    side: str) -> Dict[str, Tuple[int, int]]:
     """`side`'s shots and goals from them by shot_setup()."""
     out = {name: (0, 0) for name in SHOT_SETUPS}
+    ordered = _in_play_order(touch_list)
     for s in shot_list:
         if s.side != side:
             continue
-        name = shot_setup(s, touch_list)
+        name = _setup_in(s, ordered)
         n, goals = out[name]
         out[name] = (n + 1, goals + (s.outcome == "goal"))
     return out
