@@ -236,6 +236,38 @@ def carry_speed(game: Game, side: str, touch_list: Optional[List[Touch]] = None)
     return dist / cycles if cycles else 0.0
 
 
+PUSH_MIN = 2.0  # metres: a shorter own-touch kick is a hold or a turn with the ball
+PUSH_MAX_CYCLES = 15  # a kick that long before the kicker's next touch is no dribble
+
+
+def pushes(game: Game, side: str, touch_list: Optional[List[Touch]] = None
+           ) -> Tuple[int, int, int]:
+    """`side`'s kicks in midfield (between the thirds) followed, 2 to PUSH_MAX_CYCLES cycles
+    later and no restart between, by the kicker's own next touch (a cycle later it is one kick
+    sequence, a pass kicked twice): (pushes of PUSH_MIN metres or more,
+    those of them forward (within 60 degrees of straight at their goal), shorter touches).
+    A dribbler who carries the ball pushes it on; one who holds and turns touches it on the
+    spot (against helios-base, 20 games, ours 179 pushes a game, 81% forward, and 146 short
+    touches; helios-base's against itself, 20 team-games, 118, 96% and 43)."""
+    ordered = _in_play_order(touches(game) if touch_list is None else touch_list)
+    sign = 1.0 if side == "l" else -1.0
+    out = [0, 0, 0]
+    for a, b in zip(ordered, ordered[1:]):
+        if a.side != side or a.kind != "kick" or (b.side, b.unum) != (a.side, a.unum):
+            continue
+        if not 1 < b.cycle - a.cycle <= PUSH_MAX_CYCLES or abs(a.x) > THIRD_X:
+            continue
+        if _restart_between(game, a, b):
+            continue
+        length = math.hypot(b.x - a.x, b.y - a.y)
+        if length < PUSH_MIN:
+            out[2] += 1
+            continue
+        out[0] += 1
+        out[1] += 1 if sign * (b.x - a.x) > 0.5 * length else 0
+    return out[0], out[1], out[2]
+
+
 def team_depth(game: Game, side: str, touch_list: Optional[List[Touch]] = None
                ) -> Tuple[float, float]:
     """Mean x (toward the opponent goal) of `side`'s field players in play_on, while its
@@ -552,6 +584,7 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     by_cycle = {f.cycle: f for f in game.frames}
     kinds = [loss_kind(game, t, by_cycle) for t in lost]
     passed = passes(game, side, ts, by_cycle=by_cycle)
+    pushed = pushes(game, side, ts)
 
     def called(*names):  # play modes named after the side that infringed
         return sum(1 for _, m in game.modes if m in {n + "_" + side for n in names})
@@ -597,6 +630,10 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         "poss_own_out": reaching(own_spells, lambda x: x >= -THIRD_X),
         "poss_mid_to_their_third": reaching(mid_spells, lambda x: x > THIRD_X),
         "carry_speed": carry_speed(game, side, ts),
+        # Own-touch kicks in midfield (pushes()): pushes on, the share forward, short touches.
+        "pushes_mid": pushed[0],
+        "pushes_mid_forward": pushed[1] / max(1, pushed[0]),
+        "short_touches_mid": pushed[2],
         "depth_with_ball": depth_with,
         "depth_without_ball": depth_without,
         # Infringements by `side`; drop balls (a set play not taken in time) by either.

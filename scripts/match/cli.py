@@ -356,6 +356,7 @@ ANALYSIS_COLUMNS = ("goals_for", "goals_against", "shots_for", "shots_against", 
                     "passes", "passes_completed", "passes_forward",
                     "passes_forward_completed", "possessions", "poss_to_their_third",
                     "poss_own_out", "poss_mid_to_their_third", "carry_speed",
+                    "pushes_mid", "pushes_mid_forward", "short_touches_mid",
                     "depth_with_ball", "depth_without_ball", "fouls", "back_passes",
                     "kick_faults", "drop_balls")
 

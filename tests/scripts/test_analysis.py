@@ -320,6 +320,32 @@ class TouchesAndShots(unittest.TestCase):
         self.assertAlmostEqual(carry, 7 / 6)
         self.assertAlmostEqual(row["carry_speed"], carry)
 
+    def test_pushes_in_midfield(self):
+        # l8 kicks at (0, 0) and touches it next at (3, 0): a push forward; at (3.5, 0) two
+        # cycles on: a short touch; at (3.5, 3): a push across. Then a kick a cycle before his
+        # next touch (one kick sequence), and l5's push in our third: neither counts. r2's
+        # touch ends l8's run.
+        order = ["l8", "l5", "r2"]
+        touched = [(2, "l8", 0, 0), (6, "l8", 3, 0), (8, "l8", 3.5, 0), (12, "l8", 3.5, 3),
+                   (13, "l8", 3.5, 3.5), (16, "r2", 8, 3.5), (20, "l5", -40, 0),
+                   (24, "l5", -36, 0), (30, "r2", -30, 0)]
+        counts = {k: 0 for k in order}
+        lines = ["(playmode 1 play_on)"]
+        for cycle, who, x, y in touched:
+            lines.append(show(cycle - 1, (x, y, 0, 0),
+                              [player(k[0], int(k[1:]), x, y, kick=counts[k]) for k in order]))
+            counts[who] += 1
+            lines.append(show(cycle, (x + 1, y, 0, 0),
+                              [player(k[0], int(k[1:]), x, y, kick=counts[k]) for k in order]))
+        with Log(lines) as g:
+            got = analysis.pushes(g, "l")
+            row = analysis.summary(g, "l")
+            theirs = analysis.pushes(g, "r")
+        self.assertEqual(got, (2, 1, 1))
+        self.assertEqual((row["pushes_mid"], row["pushes_mid_forward"],
+                          row["short_touches_mid"]), (2, 0.5, 1))
+        self.assertEqual(theirs, (0, 0, 0))
+
     def test_possessions_and_depth(self):
         with Log(scripted_game()) as g:
             left = analysis.summary(g, "l")
