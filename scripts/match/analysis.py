@@ -240,18 +240,23 @@ PUSH_MIN = 2.0  # metres: a shorter own-touch kick is a hold or a turn with the 
 PUSH_MAX_CYCLES = 15  # a kick that long before the kicker's next touch is no dribble
 
 
-def pushes(game: Game, side: str, touch_list: Optional[List[Touch]] = None
-           ) -> Tuple[int, int, int]:
-    """`side`'s kicks in midfield (between the thirds) followed, 2 to PUSH_MAX_CYCLES cycles
-    later and no restart between, by the kicker's own next touch (a cycle later it is one kick
-    sequence, a pass kicked twice): (pushes of PUSH_MIN metres or more,
-    those of them forward (within 60 degrees of straight at their goal), shorter touches).
-    A dribbler who carries the ball pushes it on; one who holds and turns touches it on the
-    spot (against helios-base, 20 games, ours 179 pushes a game, 81% forward, and 146 short
-    touches; helios-base's against itself, 20 team-games, 118, 96% and 43)."""
+@dataclass
+class Pushes:
+    on: int  # pushes of PUSH_MIN metres or more
+    forward: int  # those of them within 60 degrees of straight at their goal line
+    short: int  # shorter touches
+
+
+def pushes(game: Game, side: str, touch_list: Optional[List[Touch]] = None) -> Pushes:
+    """`side`'s kicks in midfield (between the thirds) that the kicker touches next, 2 to
+    PUSH_MAX_CYCLES cycles later with no restart between (a cycle later it is one kick
+    sequence, a pass kicked twice). A dribbler who carries the ball pushes it on; one who
+    holds and turns touches it on the spot. Against helios-base (20 games) ours made 179
+    pushes a game, 81% forward, and 146 short touches; helios-base against itself (20
+    team-games) 118, 96% and 43."""
     ordered = _in_play_order(touches(game) if touch_list is None else touch_list)
     sign = 1.0 if side == "l" else -1.0
-    out = [0, 0, 0]
+    out = Pushes(0, 0, 0)
     for a, b in zip(ordered, ordered[1:]):
         if a.side != side or a.kind != "kick" or (b.side, b.unum) != (a.side, a.unum):
             continue
@@ -261,11 +266,11 @@ def pushes(game: Game, side: str, touch_list: Optional[List[Touch]] = None
             continue
         length = math.hypot(b.x - a.x, b.y - a.y)
         if length < PUSH_MIN:
-            out[2] += 1
+            out.short += 1
             continue
-        out[0] += 1
-        out[1] += 1 if sign * (b.x - a.x) > 0.5 * length else 0
-    return out[0], out[1], out[2]
+        out.on += 1
+        out.forward += 1 if sign * (b.x - a.x) > 0.5 * length else 0
+    return out
 
 
 def team_depth(game: Game, side: str, touch_list: Optional[List[Touch]] = None
@@ -631,9 +636,9 @@ def summary(game: Game, side: str) -> Dict[str, float]:
         "poss_mid_to_their_third": reaching(mid_spells, lambda x: x > THIRD_X),
         "carry_speed": carry_speed(game, side, ts),
         # Own-touch kicks in midfield (pushes()): pushes on, the share forward, short touches.
-        "pushes_mid": pushed[0],
-        "pushes_mid_forward": pushed[1] / max(1, pushed[0]),
-        "short_touches_mid": pushed[2],
+        "pushes_mid": pushed.on,
+        "pushes_mid_forward": pushed.forward / max(1, pushed.on),
+        "short_touches_mid": pushed.short,
         "depth_with_ball": depth_with,
         "depth_without_ball": depth_without,
         # Infringements by `side`; drop balls (a set play not taken in time) by either.

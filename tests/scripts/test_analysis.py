@@ -341,10 +341,10 @@ class TouchesAndShots(unittest.TestCase):
             got = analysis.pushes(g, "l")
             row = analysis.summary(g, "l")
             theirs = analysis.pushes(g, "r")
-        self.assertEqual(got, (2, 1, 1))
+        self.assertEqual((got.on, got.forward, got.short), (2, 1, 1))
         self.assertEqual((row["pushes_mid"], row["pushes_mid_forward"],
                           row["short_touches_mid"]), (2, 0.5, 1))
-        self.assertEqual(theirs, (0, 0, 0))
+        self.assertEqual((theirs.on, theirs.forward, theirs.short), (0, 0, 0))
 
     def test_possessions_and_depth(self):
         with Log(scripted_game()) as g:
