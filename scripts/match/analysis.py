@@ -490,15 +490,19 @@ def _setup_in(shot: Shot, ordered: List[Touch]) -> str:
     return SHOT_SETUPS[0] if cut_back else SHOT_SETUPS[1]
 
 
+def shot_setups(shot_list: Sequence[Shot], touch_list: List[Touch]) -> List[str]:
+    """shot_setup() of each shot, the touches put in play order once for all of them."""
+    ordered = _in_play_order(touch_list)
+    return [_setup_in(s, ordered) for s in shot_list]
+
+
 def shots_by_setup(shot_list: Sequence[Shot], touch_list: List[Touch],
                    side: str) -> Dict[str, Tuple[int, int]]:
     """`side`'s shots and goals from them by shot_setup()."""
     out = {name: (0, 0) for name in SHOT_SETUPS}
-    ordered = _in_play_order(touch_list)
-    for s in shot_list:
+    for s, name in zip(shot_list, shot_setups(shot_list, touch_list)):
         if s.side != side:
             continue
-        name = _setup_in(s, ordered)
         n, goals = out[name]
         out[name] = (n + 1, goals + (s.outcome == "goal"))
     return out

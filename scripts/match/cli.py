@@ -389,10 +389,11 @@ def cmd_analyze(argv: List[str]) -> int:
             if a.shots:
                 game_touches = analysis.touches(game)
                 game_shots = analysis.shots(game, game_touches)
-                for s in game_shots:
+                setups = analysis.shot_setups(game_shots, game_touches)
+                for s, setup in zip(game_shots, setups):
                     print("  shot %d %s%d from (%.1f, %.1f) %.2f m/cycle, y at the line %.1f, "
                           "%s: %s" % (s.cycle, s.side, s.unum, s.x, s.y, s.speed, s.y_at_line,
-                                      analysis.shot_setup(s, game_touches), s.outcome))
+                                      setup, s.outcome))
                 for who, sd in (("for", side), ("against", analysis.other_side(side))):
                     for name, (n, goals) in analysis.shots_by_angle(game_shots, sd).items():
                         n0, g0 = by_angle[who][name]
