@@ -107,69 +107,65 @@ double GoalieMove::coverMargin(const Vector2D& ball, const Vector2D& g, const Re
     return worst;
 }
 
-Vector2D GoalieMove::coverPoint(const Vector2D& ball, double depth, const Reach& r) {
+Vector2D GoalieMove::coverPoint(const Vector2D& ball, double depth, const Reach& r,
+                                const Vector2D& from) {
     const Vector2D deep = guardPoint(ball, depth, r.goal_half_width);
-    const Vector2D to_ball = ball - deep;
-    const double len = to_ball.r();
-    if (len < 2.5) return deep;
-    const Vector2D u = to_ball / len;
     // Out of the goal area's depth plus 3 m he leaves the goal to a pass across.
     const double max_x = -ServerParam::PITCH_HALF_LENGTH + ServerParam::GOAL_AREA_LENGTH + 3.0;
+    const double y_max = r.goal_half_width + 1.5;
     Vector2D best = deep;
-    double best_margin = coverMargin(ball, deep, r);
-    // At most kMaxCoverShift out: further, a pass across leaves him stranded.
-    for (double t = 0.25; t <= std::min(len - 2.5, kMaxCoverShift) && best_margin < 0.0;
-         t += 0.25) {
-        const Vector2D p = deep + u * t;
-        if (p.x > max_x) break;
-        const double m = coverMargin(ball, p, r);
-        if (m > best_margin + 1e-9) {
+    double best_score = -1e9;
+    // (The guard point itself is the answer when no point passes these limits.)
+    auto tryPoint = [&](const Vector2D& p) {
+        if (p.x < -ServerParam::PITCH_HALF_LENGTH + 0.5 || p.x > max_x || std::fabs(p.y) > y_max ||
+            p.dist(ball) < 2.5) {
+            return;
+        }
+        const double cost = kRunCost * p.dist(from) + kGuardPull * p.dist(deep);
+        if (kEnoughMargin - cost <= best_score) return;  // cannot beat the best
+        const double m = std::min(kEnoughMargin, coverMargin(ball, p, r, best_score + cost));
+        if (m - cost > best_score) {
+            best_score = m - cost;
             best = p;
-            best_margin = m;
+        }
+    };
+    tryPoint(deep);
+    const Vector2D to_ball = ball - deep;
+    const double len = to_ball.r();
+    if (len > 2.5) {
+        // At most kMaxCoverShift out: further, a pass across leaves him stranded.
+        const Vector2D u = to_ball / len;
+        for (double t = 0.25; t <= std::min(len - 2.5, kMaxCoverShift); t += 0.25) {
+            tryPoint(deep + u * t);
         }
     }
-    // Off the bisector: a wide ball close in is covered from near the near post, where the
-    // bisector's point (a circle round the goal centre) leaves the near corner metres out of
-    // reach (against helios-base 43% of shots from beyond |y| 8 inside x -42 went in). The
-    // best worst-shot margin over a grid in front of the goal, refined round its best point.
-    if (best_margin < 0.0 &&
-        ball.dist(Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0)) <= kGridRange) {
-        const double y_max = r.goal_half_width + 1.5;
-        Vector2D grid_best = best;
-        double grid_margin = -1e9;
-        auto tryPoint = [&](const Vector2D& p) {
-            if (p.x < -ServerParam::PITCH_HALF_LENGTH + 0.5 || p.x > max_x ||
-                std::fabs(p.y) > y_max || p.dist(ball) < 2.5) {
-                return;
-            }
-            const double m = coverMargin(ball, p, r, grid_margin - 0.05);
-            // Level (within 5 cm), the one nearer the guard point.
-            if (m > grid_margin + 0.05 ||
-                (m > grid_margin - 0.05 && p.dist(deep) < grid_best.dist(deep))) {
-                grid_margin = std::max(grid_margin, m);
-                grid_best = p;
-            }
-        };
+    if (ball.dist(Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0)) <= kGridRange) {
         for (double x = -ServerParam::PITCH_HALF_LENGTH + 0.5; x <= max_x + 1e-9; x += 0.5) {
             for (double y = -y_max; y <= y_max + 1e-9; y += 0.5) tryPoint(Vector2D(x, y));
         }
-        const Vector2D coarse = grid_best;
+        const Vector2D coarse = best;
         for (double dx = -0.375; dx <= 0.375 + 1e-9; dx += 0.125) {
             for (double dy = -0.375; dy <= 0.375 + 1e-9; dy += 0.125) {
                 tryPoint(coarse + Vector2D(dx, dy));
             }
         }
-        if (grid_margin >= kMaxShortfall && grid_margin > best_margin + 0.1) return grid_best;
     }
-    // Far from covering anyway (a central ball from 16 m): coming out gains little and leaves
-    // the goal to a pass or a dribble round him.
-    return best_margin >= kMaxShortfall ? best : deep;
+    return best;
+}
+
+Vector2D GoalieMove::coverBall(const WorldModel& world) {
+    const InterceptResult* opp = world.fastestOpponent();
+    if (!opp || opp->cycle > kCoverAhead || opp->cycle >= world.selfInterceptCycle()) {
+        return world.ball().pos;
+    }
+    const InterceptResult* mate = world.fastestTeammate();
+    return mate && mate->cycle <= opp->cycle ? world.ball().pos : opp->point;
 }
 
 bool GoalieMove::execute(const WorldModel& world, CommandBuffer& commands) const {
     if (!world.ball().known()) return false;
     const Reach r = Reach::of(world.game().server_param, selfPlayerType(world));
-    const Vector2D target = coverPoint(world.ball().pos, depth, r);
+    const Vector2D target = coverPoint(coverBall(world), depth, r, world.self().pos);
     GoToOptions o;
     o.tolerance = tolerance;
     o.max_power = max_power;

@@ -33,15 +33,16 @@ struct GoalieCatch {
     bool execute(const WorldModel& world, CommandBuffer& commands) const;
 };
 
-// The goalie stands on the bisector of the angle the posts make at the ball, `depth` metres
-// from the goal centre (less when the ball is near; the guard point), or a little further out
-// where that leaves shots out of his reach (the cover point); facing the ball when there (a
-// catch reaches only body +-90 degrees: both sides of him); moves backward when faster.
+// The goalie stands where he leaves the fewest shots out of his reach, near the bisector of the
+// angle the posts make at the ball (the cover point), for the ball where they will have it;
+// facing the ball when there (a catch reaches only body +-90 degrees: both sides of him);
+// moves backward when faster.
 struct GoalieMove {
     double depth = 4.0;
     double tolerance = 0.7;
     double max_power = 100.0;
 
+    // On the bisector, `depth` metres from the goal centre (less when the ball is near).
     static Vector2D guardPoint(const Vector2D& ball, double depth,
                                double goal_half_width = 0.5 * ServerParam::DEFAULT_GOAL_WIDTH);
 
@@ -59,20 +60,27 @@ struct GoalieMove {
         static constexpr int kHorizon = 30;
         static Reach of(const ServerParam& sp, const PlayerType& goalie);
     };
-    // The guard point, or nearer the ball on the same bisector when from there some shot into
-    // the goal mouth passes out of his reach (a wide ball close in: at the depth rule the goalie
-    // hugs the line, metres from the near post). The deepest point on the bisector from which
-    // every shot is reachable; if none, the one with the least shortfall, unless that still
-    // leaves more than kMaxShortfall metres (then the guard point). Never more than
-    // kMaxCoverShift from the guard point, nor nearer the ball than 2.5 m, nor out of the goal
-    // area's depth plus 3 m. With the ball within kGridRange of the goal and some shot still
-    // out of reach, the point off the bisector (toward the near post) with the best worst-shot
-    // margin, when that beats the bisector's by 0.1 m and is within kMaxShortfall.
-    static Vector2D coverPoint(const Vector2D& ball, double depth, const Reach& r);
-    static constexpr double kMaxShortfall = -0.5;
+    // The point with the best worst-shot margin (coverMargin(), counted up to kEnoughMargin)
+    // less kRunCost a metre from `from` (where the goalie is) and kGuardPull a metre from the
+    // guard point: the guard point, the bisector up to kMaxCoverShift nearer the ball, and
+    // with the ball within kGridRange of the goal a grid in front of the goal (a wide ball close
+    // in is covered from near the near post), refined round its best point. Never nearer the
+    // ball than 2.5 m, nor out of the goal area's depth plus 3 m. The run's cost keeps the
+    // point from jumping: the best margins are often within decimetres of each other metres
+    // apart, and a point metres away covers nothing until he is there (against helios-base the
+    // goalie chasing the margin alone was 5-8 m from it at half their close shots).
+    static Vector2D coverPoint(const Vector2D& ball, double depth, const Reach& r,
+                               const Vector2D& from);
+    static constexpr double kEnoughMargin = 0.3;
+    static constexpr double kRunCost = 0.25;
+    static constexpr double kGuardPull = 0.02;
     static constexpr double kMaxCoverShift = 2.0;  // metres from the guard point at most
-    // Within this distance of the goal centre the point may leave the bisector (see coverPoint).
     static constexpr double kGridRange = 25.0;
+    // The ball to cover: where the fastest opponent will have it, when he gets to it before
+    // any of us and within kCoverAhead cycles (a pass across the box moves the cover point as
+    // it is kicked, not when it arrives: the receiver's shot comes at once); else the ball now.
+    static Vector2D coverBall(const WorldModel& world);
+    static constexpr int kCoverAhead = 10;
     // The worst shot's margin from goalie position `g` (< 0: some shot gets past him).
     // Stops early (returning a value below it) once the margin is known to be below stop_below.
     static double coverMargin(const Vector2D& ball, const Vector2D& g, const Reach& r,

@@ -909,7 +909,7 @@ void SamplePlayer::decideGoalie(CommandBuffer& commands) {
             return;
         }
     }
-    // Stand on the line from the goal centre to the ball, a few metres out.
+    // Stand where the fewest shots get past him, near the line from the goal centre to the ball.
     GoalieMove move;
     move.tolerance =
         ball.dist_from_self < 25.0 ? 0.5 : 1.0;  // near: every decimetre of angle counts

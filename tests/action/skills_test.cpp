@@ -470,6 +470,14 @@ TEST(Goalie, SavesAShotWithoutTurningWhenSquareToTheBall) {
     EXPECT_FALSE(GoalieSave::plan(ActionContext(sp, type, self, ball), reach));
 }
 
+// Where the goalie settles for a ball that stays put: he follows the cover point from the
+// guard point until it no longer moves.
+Vector2D settledCoverPoint(const Vector2D& ball, const GoalieMove::Reach& r) {
+    Vector2D p = GoalieMove::guardPoint(ball, 4.0);
+    for (int i = 0; i < 20; ++i) p = GoalieMove::coverPoint(ball, 4.0, r, p);
+    return p;
+}
+
 TEST(Goalie, InPlaceFacesTheBallSoBothSidesAreCatchable) {
     // At his cover point and square to the ball's line, the goalie turns to face the ball: the
     // catch reaches only body +-90 degrees, and square a shot past his back is out of it.
@@ -478,7 +486,7 @@ TEST(Goalie, InPlaceFacesTheBallSoBothSidesAreCatchable) {
     test::Scene s;
     s.goalie = true;
     s.ball = {-38.0, 6.0};
-    s.self_pos = GoalieMove::coverPoint(s.ball, 4.0, r);
+    s.self_pos = settledCoverPoint(s.ball, r);
     const double to_ball = (s.ball - s.self_pos).th().degree();
     s.body = to_ball + 90.0;
     CommandBuffer cb;
@@ -671,34 +679,83 @@ TEST(View, WideAtTheBallWithTimeNarrowWhenPressed) {
     EXPECT_EQ(chooseViewWidth(w), ViewWidth::Narrow);
 }
 
-TEST(Goalie, CoverPointLeavesNoShotOutOfReach) {
+TEST(Goalie, CoverPointGainsReachTowardTheNearPost) {
     const ServerParam sp;
     const GoalieMove::Reach r = GoalieMove::Reach::of(sp, PlayerType::makeDefault(sp));
     // A ball straight in front and far: the depth rule's point already covers the mouth.
     const Vector2D far(-30.0, 0.0);
-    EXPECT_NEAR(GoalieMove::coverPoint(far, 4.0, r).dist(GoalieMove::guardPoint(far, 4.0)), 0.0,
-                1e-9);
+    const Vector2D far_guard = GoalieMove::guardPoint(far, 4.0);
+    EXPECT_GE(GoalieMove::coverMargin(far, far_guard, r), GoalieMove::kEnoughMargin);
+    EXPECT_NEAR(GoalieMove::coverPoint(far, 4.0, r, far_guard).dist(far_guard), 0.0, 1e-9);
     // Wide and close, where most goals against us were scored: the depth rule's point (1.2 m
     // off the line, 3 m from the near post) lets shots into the near corner past him; the
-    // cover point, toward the near post, leaves none of the mouth out of reach.
+    // cover point, toward the near post, leaves at most 0.4 m of shortfall, less than there.
     const double max_x = -ServerParam::PITCH_HALF_LENGTH + ServerParam::GOAL_AREA_LENGTH + 3.0;
     for (const Vector2D& b :
          {Vector2D(-46.0, 11.0), Vector2D(-44.8, 11.7), Vector2D(-45.0, -12.0),
           Vector2D(-48.4, -12.6), Vector2D(-50.4, -12.8), Vector2D(-47.5, -9.7)}) {
         const Vector2D deep = GoalieMove::guardPoint(b, 4.0);
-        const Vector2D cover = GoalieMove::coverPoint(b, 4.0, r);
-        EXPECT_LT(GoalieMove::coverMargin(b, deep, r), 0.0) << b.x << " " << b.y;
-        EXPECT_GE(GoalieMove::coverMargin(b, cover, r), -0.05) << b.x << " " << b.y;
+        const Vector2D cover = GoalieMove::coverPoint(b, 4.0, r, deep);
+        const double deep_margin = GoalieMove::coverMargin(b, deep, r);
+        EXPECT_LT(deep_margin, 0.0) << b.x << " " << b.y;
+        EXPECT_GT(GoalieMove::coverMargin(b, cover, r), deep_margin) << b.x << " " << b.y;
+        EXPECT_GE(GoalieMove::coverMargin(b, cover, r), -0.4) << b.x << " " << b.y;
         EXPECT_GT(cover.dist(b), 2.5);
         EXPECT_LE(cover.x, max_x + 1e-9);
         EXPECT_GT(cover.y * b.y, 0.0);  // the near post's side
         EXPECT_GT(std::fabs(cover.y), std::fabs(deep.y));
     }
     // A central ball 16 m out: no point covers the corners; coming out gains little and leaves
-    // the goal to a pass or a dribble round him (the guard point).
+    // the goal to a pass or a dribble round him (about the guard point).
     const Vector2D centre(-36.5, 0.0);
-    EXPECT_NEAR(GoalieMove::coverPoint(centre, 4.0, r).dist(GoalieMove::guardPoint(centre, 4.0)),
-                0.0, 1e-9);
+    EXPECT_LT(settledCoverPoint(centre, r).dist(GoalieMove::guardPoint(centre, 4.0)), 0.5);
+}
+
+TEST(Goalie, CoverPointMovesWithTheBallWithoutJumps) {
+    // A pass across the front of the area, 0.7 m a step: the cover point, taken each step from
+    // the last, moves at most a metre a step. (The margins are often level within decimetres
+    // metres apart: the best of them alone jumped 5 m for a ball 1.5 m on.)
+    const ServerParam sp;
+    const GoalieMove::Reach r = GoalieMove::Reach::of(sp, PlayerType::makeDefault(sp));
+    const Vector2D from(-33.0, -1.0), to(-43.0, 9.0);
+    Vector2D prev = settledCoverPoint(from, r);
+    for (int i = 1; i <= 20; ++i) {
+        const Vector2D ball = from + (to - from) * (i / 20.0);
+        const Vector2D c = GoalieMove::coverPoint(ball, 4.0, r, prev);
+        EXPECT_LT(c.dist(prev), 1.0) << ball.x << " " << ball.y;
+        prev = c;
+    }
+    // And it gets there: at the pass's end toward the near post, where fewer shots pass him
+    // than at the guard point.
+    EXPECT_GT(prev.y, 3.0);
+    EXPECT_GT(GoalieMove::coverMargin(to, prev, r),
+              GoalieMove::coverMargin(to, GoalieMove::guardPoint(to, 4.0), r));
+}
+
+TEST(Goalie, CoversTheBallWhereTheyWillHaveIt) {
+    // A pass across the box to an opponent 10 m from the ball, nobody of ours near him: the
+    // goalie covers the receiver's ball, not the ball now.
+    test::Scene s;
+    s.goalie = true;
+    s.self_pos = {-48.5, 0.0};
+    s.ball = {-36.0, -6.0};
+    s.ball_vel = {0.0, 2.0};
+    s.opponents.push_back({{-36.0, 5.0}, {}, -90.0});
+    const WorldModel w = test::makeWorld(s);
+    const InterceptResult* opp = w.fastestOpponent();
+    ASSERT_TRUE(opp);
+    ASSERT_LE(opp->cycle, GoalieMove::kCoverAhead);
+    EXPECT_LT(GoalieMove::coverBall(w).dist(opp->point), 1e-9);
+    EXPECT_GT(GoalieMove::coverBall(w).y, s.ball.y + 5.0);  // he meets it on its way
+    // A teammate of ours on the ball's way gets there first: the ball now.
+    s.teammates.push_back({{-36.0, -2.5}, {}, 90.0});
+    const WorldModel ours = test::makeWorld(s);
+    EXPECT_LT(GoalieMove::coverBall(ours).dist(s.ball), 1e-9);
+    // The ball at rest by the opponent: the ball (where he has it).
+    s.teammates.clear();
+    s.ball = {-36.0, 4.5};
+    s.ball_vel = {};
+    EXPECT_LT(GoalieMove::coverBall(test::makeWorld(s)).dist(s.ball), 0.1);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Skills: building the kick table, one smart-kick decision, one intercept-table update (22
-// players), one intercept plan for self, the goalie's cover point (a wide ball close in: the
-// grid search off the bisector; a central one: the bisector alone).
+// players), one intercept plan for self, the goalie's cover point (a wide ball close in and a
+// central one 16 m out, each from the guard point: the bisector and the grid in front of the
+// goal).
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -94,7 +95,7 @@ void BM_GoalieCoverPoint(benchmark::State& state) {
     const GoalieMove::Reach r = GoalieMove::Reach::of(sp(), type());
     const Vector2D ball = state.range(0) ? Vector2D(-47.5, -9.7) : Vector2D(-36.5, 0.0);
     for (auto _ : state) {
-        const Vector2D p = GoalieMove::coverPoint(ball, 4.0, r);
+        const Vector2D p = GoalieMove::coverPoint(ball, 4.0, r, GoalieMove::guardPoint(ball, 4.0));
         benchmark::DoNotOptimize(p);
     }
 }
