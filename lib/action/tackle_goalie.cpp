@@ -139,6 +139,8 @@ Vector2D GoalieMove::coverPoint(const Vector2D& ball, double depth, const Reach&
             tryPoint(deep + u * t);
         }
     }
+    // Off the bisector: a wide ball close in is covered from near the near post, where the
+    // bisector's point (a circle round the goal centre) leaves the near corner out of reach.
     if (ball.dist(Vector2D(-ServerParam::PITCH_HALF_LENGTH, 0.0)) <= kGridRange) {
         for (double x = -ServerParam::PITCH_HALF_LENGTH + 0.5; x <= max_x + 1e-9; x += 0.5) {
             for (double y = -y_max; y <= y_max + 1e-9; y += 0.5) tryPoint(Vector2D(x, y));

@@ -65,10 +65,11 @@ struct GoalieMove {
     // guard point: the guard point, the bisector up to kMaxCoverShift nearer the ball, and
     // with the ball within kGridRange of the goal a grid in front of the goal (a wide ball close
     // in is covered from near the near post), refined round its best point. Never nearer the
-    // ball than 2.5 m, nor out of the goal area's depth plus 3 m. The run's cost keeps the
-    // point from jumping: the best margins are often within decimetres of each other metres
-    // apart, and a point metres away covers nothing until he is there (against helios-base the
-    // goalie chasing the margin alone was 5-8 m from it at half their close shots).
+    // ball than 2.5 m, nor out of the goal area's depth plus 3 m (the guard point when no
+    // candidate is within these). The run's cost keeps the point from jumping: the best
+    // margins are often within decimetres of each other metres apart, and a point metres away
+    // covers nothing until he is there (against helios-base the goalie chasing the margin
+    // alone was 5-8 m from it at half their close shots).
     static Vector2D coverPoint(const Vector2D& ball, double depth, const Reach& r,
                                const Vector2D& from);
     static constexpr double kEnoughMargin = 0.3;
