@@ -496,11 +496,14 @@ def shot_setups(shot_list: Sequence[Shot], touch_list: List[Touch]) -> List[str]
     return [_setup_in(s, ordered) for s in shot_list]
 
 
-def shots_by_setup(shot_list: Sequence[Shot], touch_list: List[Touch],
-                   side: str) -> Dict[str, Tuple[int, int]]:
-    """`side`'s shots and goals from them by shot_setup()."""
+def shots_by_setup(shot_list: Sequence[Shot], touch_list: List[Touch], side: str,
+                   setups: Optional[Sequence[str]] = None) -> Dict[str, Tuple[int, int]]:
+    """`side`'s shots and goals from them by shot_setup(); `setups`, when given, is
+    shot_setups() of the same shots (a caller that has them saves ordering the touches)."""
     out = {name: (0, 0) for name in SHOT_SETUPS}
-    for s, name in zip(shot_list, shot_setups(shot_list, touch_list)):
+    if setups is None:
+        setups = shot_setups(shot_list, touch_list)
+    for s, name in zip(shot_list, setups):
         if s.side != side:
             continue
         n, goals = out[name]

@@ -399,7 +399,7 @@ def cmd_analyze(argv: List[str]) -> int:
                         n0, g0 = by_angle[who][name]
                         by_angle[who][name] = (n0 + n, g0 + goals)
                     for name, (n, goals) in analysis.shots_by_setup(game_shots, game_touches,
-                                                                    sd).items():
+                                                                    sd, setups).items():
                         n0, g0 = by_setup[who][name]
                         by_setup[who][name] = (n0 + n, g0 + goals)
             if a.goals:

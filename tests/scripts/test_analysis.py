@@ -196,6 +196,11 @@ class TouchesAndShots(unittest.TestCase):
         self.assertEqual(sum(n for n, _ in by.values()), 2)
         self.assertEqual(sum(n for n, _ in analysis.shots_by_setup(shots, cut_back,
                                                                     "r").values()), 0)
+        # The setups handed in (as analyze --shots has them) count the same.
+        self.assertEqual(analysis.shots_by_setup(shots, cut_back, "l",
+                                                 analysis.shot_setups(shots, cut_back)), by)
+        self.assertEqual(analysis.shots_by_setup(shots, cut_back, "l",
+                                                 ["pass, then on"] * 2)["pass, then on"], (2, 1))
         with Log(scripted_game()) as g:
             tl = analysis.touches(g)
             setups = [analysis.shot_setup(s, tl) for s in analysis.shots(g, tl)]
