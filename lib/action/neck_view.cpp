@@ -151,8 +151,18 @@ ViewWidth chooseViewWidth(const WorldModel& world) {
     return ViewWidth::Wide;
 }
 
+bool bodySightDue(const WorldModel& world, const CommandBuffer& commands) {
+    const ServerParam& sp = world.game().server_param;
+    const EffectPrediction next = predictEffect(world, commands);
+    if (next.ball.pos.dist(next.self.pos) > selfPlayerType(world).kickableArea(sp)) return false;
+    // The server scales each turn by up to 1 +- player_rand: dead reckoning cannot know it.
+    const double error = world.self().body_error + std::fabs(next.turn) * sp.player_rand;
+    return error > kBodySightError;
+}
+
 bool ChangeView::execute(const WorldModel& world, CommandBuffer& commands) const {
-    const ViewWidth w = chooseViewWidth(world);
+    ViewWidth w = chooseViewWidth(world);
+    if (w != ViewWidth::Narrow && bodySightDue(world, commands)) w = ViewWidth::Narrow;
     if (w == world.self().view_width) return false;
     commands.setView(command::changeView(w));
     return true;

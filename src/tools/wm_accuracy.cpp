@@ -57,6 +57,10 @@ struct Stat {
 struct Report {
     Stat self_pos, body_dir, self_vel, ball_pos, ball_vel, players_pos, recovery;
     std::map<int, Stat> ball_by_age, players_by_age;
+    // The body direction's error at each of our kicks in play_on, degrees: a kick's direction
+    // is relative to the body, so the ball goes off by as much. Off: more than kKickBodyOff.
+    static constexpr double kKickBodyOff = 2.0;
+    Stat kick_body;
     long identified = 0, identity_total = 0;
     long cycles = 0;
     // Our kicks in play_on that the next player to reach the ball (someone else) took for
@@ -100,6 +104,12 @@ struct Report {
             self_fastest_wrong += o.self_fastest_wrong;
         }
     } icpt[3];
+    double kickBodyOffShare() const {
+        if (kick_body.v.empty()) return 0.0;
+        const auto off = std::count_if(kick_body.v.begin(), kick_body.v.end(),
+                                       [](double e) { return e > kKickBodyOff; });
+        return static_cast<double>(off) / static_cast<double>(kick_body.v.size());
+    }
     void merge(const Report& o) {
         for (int i = 0; i < 3; ++i) {
             on_ball[i] += o.on_ball[i];
@@ -118,6 +128,7 @@ struct Report {
         blind_lost += o.blind_lost;
         kicks_lost += o.kicks_lost;
         self_pos.merge(o.self_pos);
+        kick_body.merge(o.kick_body);
         body_dir.merge(o.body_dir);
         self_vel.merge(o.self_vel);
         ball_pos.merge(o.ball_pos);
@@ -309,6 +320,11 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
             });
             if (kicked && truth && truth->time == wm.game().time.cycle &&
                 wm.game().mode == PlayMode::PlayOn) {
+                for (const auto& tp : truth->players) {
+                    if (tp.side != wm.self().side || tp.unum != wm.self().unum) continue;
+                    r.kick_body.add(std::fabs(
+                        AngleDeg::normalize(wm.self().body - wm.toTeamFrameDir(tp.body))));
+                }
                 PendingKick k;
                 k.cycle = truth->time;
                 k.ball = wm.toTeamFrame({truth->ball_x, truth->ball_y});
@@ -548,7 +564,7 @@ int main(int argc, char** argv) {
         "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f identified=%.3f "
         "recovery_mean=%.4f whose_agree_near=%.3f theirs_err_near=%.2f kicks_kept=%ld "
         "kicks_lost=%ld kicks_lost_unseen=%ld kicks_blind_lost=%ld kicks_blind_kept=%ld "
-        "cycles=%ld\n",
+        "kick_body_mean=%.3f kick_body_off=%.3f cycles=%ld\n",
         total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(), total.self_vel.mean(),
         total.ball_pos.mean(), total.ball_vel.mean(), total.players_pos.mean(),
         total.identity_total ? double(total.identified) / double(total.identity_total) : 0.0,
@@ -557,6 +573,7 @@ int main(int argc, char** argv) {
         total.icpt[0].theirs_err.mean(), total.kicks_kept, total.kicks_lost,
         total.lost_missing[0] + total.lost_missing[1] + total.lost_missing[2] +
             total.lost_stale[0] + total.lost_stale[1] + total.lost_stale[2],
-        total.blind_lost, total.blind_kept, total.cycles);
+        total.blind_lost, total.blind_kept, total.kick_body.mean(), total.kickBodyOffShare(),
+        total.cycles);
     return failures == 0 ? 0 : 1;
 }

@@ -7,6 +7,7 @@
 #include "../common/world_feed.h"
 #include "action/action.h"
 #include "physics/catch_model.h"
+#include "protocol/command.h"
 #include "protocol/player_command.h"
 #include "test_world.h"
 
@@ -677,6 +678,46 @@ TEST(View, WideAtTheBallWithTimeNarrowWhenPressed) {
     w = test::makeWorld(s);
     ASSERT_LT(w.fastestOpponent()->cycle, kCalmAtBallCycles);
     EXPECT_EQ(chooseViewWidth(w), ViewWidth::Narrow);
+}
+
+// The width ChangeView put in the buffer, if any.
+std::optional<ViewWidth> viewChange(const CommandBuffer& commands) {
+    for (const PlayerCommand& c : parsePlayerCommands(commands.view())) {
+        if (const auto* v = std::get_if<ChangeViewCommand>(&c)) return v->width;
+    }
+    return std::nullopt;
+}
+
+TEST(View, ATurnWithTheBallAtOurFeetAsksForTheNextSee) {
+    // Calm at the ball the cone is wide (a see every third cycle); a 60 degree turn leaves the
+    // body up to 6 degrees off until the next see, and the kick that follows goes that far off.
+    Scene s;
+    s.ball = {0.5, 0.0};
+    s.opponents.push_back({{15.0, 0.0}, {0.0, 0.0}, 0.0});
+    const WorldModel w = test::makeWorld(s);
+    ASSERT_EQ(chooseViewWidth(w), ViewWidth::Wide);
+    CommandBuffer idle;
+    EXPECT_FALSE(bodySightDue(w, idle));
+    ChangeView().execute(w, idle);
+    EXPECT_EQ(viewChange(idle), ViewWidth::Wide);
+
+    CommandBuffer turning;
+    turning.setBody(command::turn(60.0));
+    EXPECT_TRUE(bodySightDue(w, turning));
+    ChangeView().execute(w, turning);
+    EXPECT_EQ(viewChange(turning), ViewWidth::Narrow);
+
+    // A small turn leaves the body within kBodySightError: the wide picture stays.
+    CommandBuffer small;
+    small.setBody(command::turn(10.0));
+    EXPECT_FALSE(bodySightDue(w, small));
+
+    // The ball away from us next cycle: no kick to spoil, the width is the play's.
+    s.ball = {8.0, 0.0};
+    const WorldModel far = test::makeWorld(s);
+    CommandBuffer turning_far;
+    turning_far.setBody(command::turn(60.0));
+    EXPECT_FALSE(bodySightDue(far, turning_far));
 }
 
 TEST(Goalie, CoverPointGainsReachTowardTheNearPost) {

@@ -44,6 +44,10 @@ TEST(WorldModelAccuracy, MeetsTheTargetsOnTheRecordings) {
     EXPECT_LE(kv["players_pos_mean"], 0.85);
     EXPECT_GE(kv["identified"], 0.9);
     EXPECT_LE(kv["recovery_mean"], 0.05);
+    // Kicks made with the body direction more than 2 degrees off (it is only seen, and a turn
+    // carries noise): 11.6% of them before the see after a turn at the ball (ChangeView).
+    EXPECT_GT(kv["kick_body_mean"], 0.0) << "no kicks measured";
+    EXPECT_LE(kv["kick_body_off"], 0.02);
 }
 
 TEST(WorldModelAccuracy, ReplayIsDeterministic) {
