@@ -161,6 +161,19 @@ std::string bucketName(int b) {
 }
 
 // A true player's type (the default when the server has not sent it).
+// Self in the truth, or nullptr.
+const FullStatePlayer* trueSelf(const WorldModel& wm, const FullStateMessage& truth) {
+    for (const auto& p : truth.players) {
+        if (p.side == wm.self().side && p.unum == wm.self().unum) return &p;
+    }
+    return nullptr;
+}
+
+// The model's body direction against the truth's, degrees.
+double bodyError(const WorldModel& wm, const FullStatePlayer& me) {
+    return std::fabs(AngleDeg::normalize(wm.self().body - wm.toTeamFrameDir(me.body)));
+}
+
 const PlayerType& typeOf(const GameState& g, const FullStatePlayer& p) {
     const PlayerType* t = g.player_types.get(p.type);
     return t ? *t : *g.player_types.get(0);
@@ -320,10 +333,8 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
             });
             if (kicked && truth && truth->time == wm.game().time.cycle &&
                 wm.game().mode == PlayMode::PlayOn) {
-                for (const auto& tp : truth->players) {
-                    if (tp.side != wm.self().side || tp.unum != wm.self().unum) continue;
-                    r.kick_body.add(std::fabs(
-                        AngleDeg::normalize(wm.self().body - wm.toTeamFrameDir(tp.body))));
+                if (const FullStatePlayer* me = trueSelf(wm, *truth)) {
+                    r.kick_body.add(bodyError(wm, *me));
                 }
                 PendingKick k;
                 k.cycle = truth->time;
@@ -364,14 +375,11 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
         // --- measure at decision time ---
         ++r.cycles;
         const SelfObject& self = wm.self();
-        const FullStatePlayer* me = nullptr;
-        for (const auto& p : truth->players) {
-            if (p.side == self.side && p.unum == self.unum) me = &p;
-        }
+        const FullStatePlayer* me = trueSelf(wm, *truth);
         if (!me) continue;
         const Vector2D true_self = wm.toTeamFrame({me->x, me->y});
         r.self_pos.add(self.pos.dist(true_self));
-        r.body_dir.add(std::fabs(AngleDeg::normalize(self.body - wm.toTeamFrameDir(me->body))));
+        r.body_dir.add(bodyError(wm, *me));
         if (std::getenv("WM_DEBUG")) {
             std::printf("dbg %d seen=%d body_err=%.2f pos_err=%.3f spread=%.3f bspread=%.2f\n",
                         g.time.cycle, self.pos_count,
