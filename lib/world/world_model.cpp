@@ -52,6 +52,7 @@ std::optional<FullstateUse> parseFullstateUse(std::string_view name) {
     if (name == "seen") return FullstateUse::Seen;
     if (name == "shared") return FullstateUse::Shared;
     if (name == "shared-ball") return FullstateUse::SharedAtBall;
+    if (name == "ball") return FullstateUse::Ball;
     return std::nullopt;
 }
 
@@ -754,15 +755,20 @@ bool WorldModel::inSightOfTeam(const FullStateMessage& m, const FullStatePlayer&
 void WorldModel::onFullState(const FullStateMessage& m) {
     if (fullstate_use_ == FullstateUse::None) return;
     // The server's truth: taken as is (for debugging and for training without noise), or only
-    // its players, to measure what exact knowledge of them is worth.
+    // its players or its ball, to measure what exact knowledge of them is worth.
     const bool all = fullstate_use_ == FullstateUse::All;
-    if (all) {
-        dir_count_.fill(0);  // every direction known, as if looked at this cycle
+    if (all) dir_count_.fill(0);  // every direction known, as if looked at this cycle
+    if (all || fullstate_use_ == FullstateUse::Ball) {
         ball_filter_.reset(toTeamFrame({m.ball_x, m.ball_y}), 1e-6,
                            toTeamFrame({m.ball_vx, m.ball_vy}), 1e-6);
         ball_.pos = ball_filter_.pos();
         ball_.vel = ball_filter_.vel();
         ball_.pos_count = ball_.vel_count = ball_.seen_count = 0;
+    }
+    if (fullstate_use_ == FullstateUse::Ball) {
+        ball_.dist_from_self = ball_.pos.dist(self_.pos);
+        updateLines();
+        return;
     }
     players_.clear();
     const double decay = selfType().player_decay;

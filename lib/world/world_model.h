@@ -95,8 +95,10 @@ struct HeardPass {
 //            view width assumed): perfect sight shared by the whole team without delay
 //   SharedAtBall  as Shared while we are within kAtBallDist of the ball (at it, or about to
 //            be), else as Seen: the team's sight for the player who decides with the ball
-// The last four measure what a better picture of the players would be worth.
-enum class FullstateUse { None, All, Players, Seen, Shared, SharedAtBall };
+//   Ball     the ball exact; self and players from our own senses
+// The four after Players measure what a better picture of the players would be worth, Ball
+// what a better one of the ball would.
+enum class FullstateUse { None, All, Players, Seen, Shared, SharedAtBall, Ball };
 std::optional<FullstateUse> parseFullstateUse(std::string_view name);
 
 // The player's picture of the game, built from the server's sensor messages and from the

@@ -56,6 +56,10 @@ struct Stat {
 
 struct Report {
     Stat self_pos, body_dir, self_vel, ball_pos, ball_vel, players_pos, recovery;
+    // Named players not seen for kUnseenMin..kUnseenMax cycles: how well the tracker carries
+    // them on (seen within the last few cycles is the sight's noise; much longer, guesswork).
+    static constexpr int kUnseenMin = 4, kUnseenMax = 10;
+    Stat players_unseen;
     std::map<int, Stat> ball_by_age, players_by_age;
     // The body direction's error at each of our kicks in play_on, degrees: a kick's direction
     // is relative to the body, so the ball goes off by as much. Off: more than kKickBodyOff.
@@ -134,6 +138,7 @@ struct Report {
         ball_pos.merge(o.ball_pos);
         ball_vel.merge(o.ball_vel);
         players_pos.merge(o.players_pos);
+        players_unseen.merge(o.players_unseen);
         recovery.merge(o.recovery);
         for (const auto& [k, s] : o.ball_by_age) ball_by_age[k].merge(s);
         for (const auto& [k, s] : o.players_by_age) players_by_age[k].merge(s);
@@ -452,6 +457,9 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
                     if (nearest == named) ++r.identified;
                 }
                 r.players_by_age[ageBucket(p.pos_count)].add(err);
+                if (p.pos_count >= Report::kUnseenMin && p.pos_count <= Report::kUnseenMax) {
+                    r.players_unseen.add(err);
+                }
             }
         }
     }
@@ -569,12 +577,14 @@ int main(int argc, char** argv) {
     }
     std::printf(
         "self_pos_mean=%.4f self_pos_p95=%.4f body_dir_mean=%.3f self_vel_mean=%.4f "
-        "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f identified=%.3f "
-        "recovery_mean=%.4f whose_agree_near=%.3f theirs_err_near=%.2f kicks_kept=%ld "
+        "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f players_unseen_mean=%.4f "
+        "identified=%.3f recovery_mean=%.4f whose_agree_near=%.3f theirs_err_near=%.2f "
+        "kicks_kept=%ld "
         "kicks_lost=%ld kicks_lost_unseen=%ld kicks_blind_lost=%ld kicks_blind_kept=%ld "
         "kick_body_mean=%.3f kick_body_off=%.3f cycles=%ld\n",
         total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(), total.self_vel.mean(),
         total.ball_pos.mean(), total.ball_vel.mean(), total.players_pos.mean(),
+        total.players_unseen.mean(),
         total.identity_total ? double(total.identified) / double(total.identity_total) : 0.0,
         total.recovery.mean(),
         total.icpt[0].n ? double(total.icpt[0].whose_agree) / double(total.icpt[0].n) : 0.0,

@@ -42,6 +42,10 @@ TEST(WorldModelAccuracy, MeetsTheTargetsOnTheRecordings) {
     EXPECT_GT(kv["ball_vel_mean"], 0.0) << "no ball velocity samples";
     EXPECT_LE(kv["ball_vel_mean"], 0.07);
     EXPECT_LE(kv["players_pos_mean"], 0.85);
+    // Players 4-10 cycles after their last sight (2.21 m on these recordings; 1.81 m when an
+    // unseen player keeps a quarter less of his step each cycle, which did not play better).
+    EXPECT_GT(kv["players_unseen_mean"], 0.0) << "no unseen players measured";
+    EXPECT_LE(kv["players_unseen_mean"], 2.4);
     EXPECT_GE(kv["identified"], 0.9);
     EXPECT_LE(kv["recovery_mean"], 0.05);
     // Kicks made with the body direction more than 2 degrees off (it is only seen, and a turn

@@ -148,10 +148,23 @@ TEST(WorldModel, FullstateSeenKeepsPlayersAsOfTheirLastCycleInView) {
     EXPECT_DOUBLE_EQ(s.opponents()[0]->pos.y, 5.0);
 }
 
+TEST(WorldModel, FullstateBallTakesOnlyTheBall) {
+    WorldModel w;
+    startWithFullstate(w, FullstateUse::Ball);
+    // We see the ball 10 m ahead and the opponent nowhere; the truth has the ball at the
+    // centre (we stand at the origin too, so 0 m) and the opponent behind us.
+    feed(w, "(see 1 ((b) 10 0))");
+    feed(w, fullstate(1, {-20.0, 0.0}, {0.0, 20.0}, 0.0));
+    EXPECT_NEAR(w.ball().pos.dist(Vector2D(0.0, 0.0)), 0.0, 1e-3);
+    EXPECT_EQ(w.ball().pos_count, 0);
+    EXPECT_TRUE(w.opponents().empty()) << "players stay what our senses say";
+}
+
 TEST(WorldModel, FullstateUseNames) {
     EXPECT_EQ(parseFullstateUse("shared"), FullstateUse::Shared);
     EXPECT_EQ(parseFullstateUse("shared-ball"), FullstateUse::SharedAtBall);
     EXPECT_EQ(parseFullstateUse("seen"), FullstateUse::Seen);
+    EXPECT_EQ(parseFullstateUse("ball"), FullstateUse::Ball);
     EXPECT_FALSE(parseFullstateUse("shared_ball"));
 }
 
