@@ -139,9 +139,7 @@ ParsedOptions<PlayerConfig> parsePlayerOptions(int argc, const char* const* argv
         const auto fullstate_use = parseFullstateUse(p.fullstate_use);
         if (!fullstate_use || *fullstate_use == FullstateUse::None) {
             err << "sample_player: --fullstate-use must be all, players, seen, shared, shared-ball "
-                   "or "
-                   "ball, "
-                   "got '"
+                   "or ball, got '"
                 << p.fullstate_use << "'\n";
             return {std::nullopt, 2};
         }
