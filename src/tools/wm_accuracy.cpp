@@ -579,9 +579,8 @@ int main(int argc, char** argv) {
         "self_pos_mean=%.4f self_pos_p95=%.4f body_dir_mean=%.3f self_vel_mean=%.4f "
         "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f players_unseen_mean=%.4f "
         "identified=%.3f recovery_mean=%.4f whose_agree_near=%.3f theirs_err_near=%.2f "
-        "kicks_kept=%ld "
-        "kicks_lost=%ld kicks_lost_unseen=%ld kicks_blind_lost=%ld kicks_blind_kept=%ld "
-        "kick_body_mean=%.3f kick_body_off=%.3f cycles=%ld\n",
+        "kicks_kept=%ld kicks_lost=%ld kicks_lost_unseen=%ld kicks_blind_lost=%ld "
+        "kicks_blind_kept=%ld kick_body_mean=%.3f kick_body_off=%.3f cycles=%ld\n",
         total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(), total.self_vel.mean(),
         total.ball_pos.mean(), total.ball_vel.mean(), total.players_pos.mean(),
         total.players_unseen.mean(),
