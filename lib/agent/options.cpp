@@ -114,7 +114,8 @@ ParsedOptions<PlayerConfig> parsePlayerOptions(int argc, const char* const* argv
         ("fullstate-use", po::value(&c.fullstate_use)->default_value(c.fullstate_use),
          "with --use-fullstate, take: all (ball, self, players), players (only them), seen "
          "(players as of when last in our view), shared (in any teammate's view), shared-ball "
-         "(shared while within 3 m of the ball, else seen), ball (only the ball)")
+         "(shared while within 3 m of the ball, else seen), ball (only the ball), opponents, "
+         "teammates (only that side's players)")
         ("formation-dir", po::value(&c.formation_dir)->default_value(c.formation_dir),
          "directory of formation files")
         ("think-log", po::bool_switch(&c.think_log),
@@ -138,8 +139,8 @@ ParsedOptions<PlayerConfig> parsePlayerOptions(int argc, const char* const* argv
         }
         const auto fullstate_use = parseFullstateUse(p.fullstate_use);
         if (!fullstate_use || *fullstate_use == FullstateUse::None) {
-            err << "sample_player: --fullstate-use must be all, players, seen, shared, shared-ball "
-                   "or ball, got '"
+            err << "sample_player: --fullstate-use must be all, players, seen, shared, "
+                   "shared-ball, ball, opponents or teammates, got '"
                 << p.fullstate_use << "'\n";
             return {std::nullopt, 2};
         }

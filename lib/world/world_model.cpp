@@ -53,6 +53,8 @@ std::optional<FullstateUse> parseFullstateUse(std::string_view name) {
     if (name == "shared") return FullstateUse::Shared;
     if (name == "shared-ball") return FullstateUse::SharedAtBall;
     if (name == "ball") return FullstateUse::Ball;
+    if (name == "opponents") return FullstateUse::Opponents;
+    if (name == "teammates") return FullstateUse::Teammates;
     return std::nullopt;
 }
 
@@ -770,6 +772,16 @@ void WorldModel::onFullState(const FullStateMessage& m) {
         updateLines();
         return;
     }
+    // Opponents / Teammates: that side exact, the other as our senses have it (tracks whose
+    // side we do not know go with the opponents: most of them are far, and not ours to pass to).
+    const bool opponents_only = fullstate_use_ == FullstateUse::Opponents;
+    const bool teammates_only = fullstate_use_ == FullstateUse::Teammates;
+    std::vector<PlayerObject> sensed;
+    if (opponents_only || teammates_only) {
+        for (const PlayerObject& p : players_) {
+            if ((p.side == self_.side) == opponents_only) sensed.push_back(p);
+        }
+    }
     players_.clear();
     const double decay = selfType().player_decay;
     // SharedAtBall: the ball (from our own senses) near enough to be ours to play.
@@ -817,8 +829,13 @@ void WorldModel::onFullState(const FullStateMessage& m) {
             if (memory && memory->pos_count <= kForgetPlayerCycles) players_.push_back(*memory);
             continue;
         }
+        if ((opponents_only && fp.side == self_.side) ||
+            (teammates_only && fp.side != self_.side)) {
+            continue;
+        }
         players_.push_back(p);
     }
+    players_.insert(players_.end(), sensed.begin(), sensed.end());
     updateLines();
 }
 

@@ -96,9 +96,19 @@ struct HeardPass {
 //   SharedAtBall  as Shared while we are within kAtBallDist of the ball (at it, or about to
 //            be), else as Seen: the team's sight for the player who decides with the ball
 //   Ball     the ball exact; self and players from our own senses
-// The four after Players measure what a better picture of the players would be worth, Ball
-// what a better one of the ball would.
-enum class FullstateUse { None, All, Players, Seen, Shared, SharedAtBall, Ball };
+//   Opponents, Teammates  as Players, for that side only; the other from our own senses
+// The modes after All measure what a better picture of some part would be worth.
+enum class FullstateUse {
+    None,
+    All,
+    Players,
+    Seen,
+    Shared,
+    SharedAtBall,
+    Ball,
+    Opponents,
+    Teammates
+};
 std::optional<FullstateUse> parseFullstateUse(std::string_view name);
 
 // The player's picture of the game, built from the server's sensor messages and from the

@@ -160,11 +160,34 @@ TEST(WorldModel, FullstateBallTakesOnlyTheBall) {
     EXPECT_TRUE(w.opponents().empty()) << "players stay what our senses say";
 }
 
+TEST(WorldModel, FullstateOpponentsTakesOnlyThemExact) {
+    // Our 7 seen 10 m ahead; the truth has him at (0, 20) and their 9 at (20, 0).
+    WorldModel w;
+    startWithFullstate(w, FullstateUse::Opponents);
+    feed(w, "(see 1 ((p \"Ours\" 7) 10 0))");
+    feed(w, fullstate(1, {20.0, 0.0}, {0.0, 20.0}, 0.0));
+    ASSERT_EQ(w.opponents().size(), 1u);
+    EXPECT_DOUBLE_EQ(w.opponents()[0]->pos.x, 20.0);
+    ASSERT_EQ(w.teammates().size(), 1u);
+    EXPECT_NEAR(w.teammates()[0]->pos.x, 10.0, 1.0) << "our 7 stays where we saw him";
+    // And the other way round.
+    WorldModel t;
+    startWithFullstate(t, FullstateUse::Teammates);
+    feed(t, "(see 1 ((p \"Theirs\" 9) 10 0))");
+    feed(t, fullstate(1, {20.0, 0.0}, {0.0, 20.0}, 0.0));
+    ASSERT_EQ(t.teammates().size(), 1u);
+    EXPECT_DOUBLE_EQ(t.teammates()[0]->pos.y, 20.0);
+    ASSERT_EQ(t.opponents().size(), 1u);
+    EXPECT_NEAR(t.opponents()[0]->pos.x, 10.0, 1.0) << "their 9 stays where we saw him";
+}
+
 TEST(WorldModel, FullstateUseNames) {
     EXPECT_EQ(parseFullstateUse("shared"), FullstateUse::Shared);
     EXPECT_EQ(parseFullstateUse("shared-ball"), FullstateUse::SharedAtBall);
     EXPECT_EQ(parseFullstateUse("seen"), FullstateUse::Seen);
     EXPECT_EQ(parseFullstateUse("ball"), FullstateUse::Ball);
+    EXPECT_EQ(parseFullstateUse("opponents"), FullstateUse::Opponents);
+    EXPECT_EQ(parseFullstateUse("teammates"), FullstateUse::Teammates);
     EXPECT_FALSE(parseFullstateUse("shared_ball"));
 }
 
