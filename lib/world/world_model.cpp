@@ -757,7 +757,8 @@ bool WorldModel::inSightOfTeam(const FullStateMessage& m, const FullStatePlayer&
 void WorldModel::onFullState(const FullStateMessage& m) {
     if (fullstate_use_ == FullstateUse::None) return;
     // The server's truth: taken as is (for debugging and for training without noise), or only
-    // its players or its ball, to measure what exact knowledge of them is worth.
+    // a part of it (the players, one side of them, the ball), to measure what exact knowledge
+    // of that part is worth.
     const bool all = fullstate_use_ == FullstateUse::All;
     if (all) dir_count_.fill(0);  // every direction known, as if looked at this cycle
     if (all || fullstate_use_ == FullstateUse::Ball) {
