@@ -54,13 +54,25 @@ struct Stat {
     void merge(const Stat& o) { v.insert(v.end(), o.v.begin(), o.v.end()); }
 };
 
+// Cycles since seen, in buckets: 0, 1, 2, 3, 4-5 (5), 6-10 (10), more (99).
+int ageBucket(int age) {
+    return age <= 3 ? age : age <= 5 ? 5 : age <= 10 ? 10 : 99;
+}
+
 struct Report {
     Stat self_pos, body_dir, self_vel, ball_pos, ball_vel, players_pos, recovery;
-    // Named players not seen for kUnseenMin..kUnseenMax cycles: how well the tracker carries
-    // them on (seen within the last few cycles is the sight's noise; much longer, guesswork).
-    static constexpr int kUnseenMin = 4, kUnseenMax = 10;
-    Stat players_unseen;
-    std::map<int, Stat> ball_by_age, players_by_age;
+    std::map<int, Stat> ball_by_age, players_by_age;  // by ageBucket()
+    // Named players last seen 4-10 cycles ago (the 4-5 and 6-10 buckets): how well the tracker
+    // carries them on (seen within the last few cycles is the sight's noise; longer, guesswork).
+    Stat playersUnseen() const {
+        Stat s;
+        for (int bucket : {ageBucket(4), ageBucket(10)}) {
+            if (const auto it = players_by_age.find(bucket); it != players_by_age.end()) {
+                s.merge(it->second);
+            }
+        }
+        return s;
+    }
     // The body direction's error at each of our kicks in play_on, degrees: a kick's direction
     // is relative to the body, so the ball goes off by as much. Off: more than kKickBodyOff.
     static constexpr double kKickBodyOff = 2.0;
@@ -138,7 +150,6 @@ struct Report {
         ball_pos.merge(o.ball_pos);
         ball_vel.merge(o.ball_vel);
         players_pos.merge(o.players_pos);
-        players_unseen.merge(o.players_unseen);
         recovery.merge(o.recovery);
         for (const auto& [k, s] : o.ball_by_age) ball_by_age[k].merge(s);
         for (const auto& [k, s] : o.players_by_age) players_by_age[k].merge(s);
@@ -147,10 +158,6 @@ struct Report {
         cycles += o.cycles;
     }
 };
-
-int ageBucket(int age) {
-    return age <= 3 ? age : age <= 5 ? 5 : age <= 10 ? 10 : 99;
-}
 
 std::string bucketName(int b) {
     switch (b) {
@@ -165,7 +172,6 @@ std::string bucketName(int b) {
     }
 }
 
-// A true player's type (the default when the server has not sent it).
 // Self in the truth, or nullptr.
 const FullStatePlayer* trueSelf(const WorldModel& wm, const FullStateMessage& truth) {
     for (const auto& p : truth.players) {
@@ -179,6 +185,7 @@ double bodyError(const WorldModel& wm, const FullStatePlayer& me) {
     return std::fabs(AngleDeg::normalize(wm.self().body - wm.toTeamFrameDir(me.body)));
 }
 
+// A true player's type (the default when the server has not sent it).
 const PlayerType& typeOf(const GameState& g, const FullStatePlayer& p) {
     const PlayerType* t = g.player_types.get(p.type);
     return t ? *t : *g.player_types.get(0);
@@ -457,9 +464,6 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
                     if (nearest == named) ++r.identified;
                 }
                 r.players_by_age[ageBucket(p.pos_count)].add(err);
-                if (p.pos_count >= Report::kUnseenMin && p.pos_count <= Report::kUnseenMax) {
-                    r.players_unseen.add(err);
-                }
             }
         }
     }
@@ -583,7 +587,7 @@ int main(int argc, char** argv) {
         "kicks_blind_kept=%ld kick_body_mean=%.3f kick_body_off=%.3f cycles=%ld\n",
         total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(), total.self_vel.mean(),
         total.ball_pos.mean(), total.ball_vel.mean(), total.players_pos.mean(),
-        total.players_unseen.mean(),
+        total.playersUnseen().mean(),
         total.identity_total ? double(total.identified) / double(total.identity_total) : 0.0,
         total.recovery.mean(),
         total.icpt[0].n ? double(total.icpt[0].whose_agree) / double(total.icpt[0].n) : 0.0,
