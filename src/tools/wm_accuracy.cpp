@@ -8,6 +8,9 @@
 // truth, by the player's distance from the ball, and for our kicks that an opponent reached
 // first whether the kicker knew that opponent when he kicked.
 //
+// And the planner's picture while we have the ball: the opponents chain::rootState gives it
+// against the true ones near the ball (which it lacks, in view or behind; which are not there).
+//
 // The last line is a summary of key=value pairs.
 #include <algorithm>
 #include <cmath>
@@ -19,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "chain_action/state_builder.h"
 #include "geom/angle_deg.h"
 #include "protocol/offline_log.h"
 #include "protocol/parser.h"
@@ -120,6 +124,17 @@ struct Report {
             self_fastest_wrong += o.self_fastest_wrong;
         }
     } icpt[3];
+    // The planner's picture whenever the model has the ball kickable for us (the cycles a
+    // plan is made): chain::rootState's opponents against the true opponents within
+    // kPictureRadius of the ball. Missing: no planned opponent within kMatch of him, plus
+    // kPictureDrift a cycle since that one was seen; split by whether he is in our view cone
+    // then. Ghost: a planned opponent (but the guessed goalie) with no true one that near.
+    static constexpr double kPictureRadius = 30.0, kPictureDrift = 0.5;
+    long picture_cycles = 0, picture_true = 0, picture_missing_in_view = 0, picture_missing_out = 0,
+         picture_ghosts = 0;
+    double perPicture(long n) const {
+        return picture_cycles ? double(n) / double(picture_cycles) : 0.0;
+    }
     double kickBodyOffShare() const {
         if (kick_body.v.empty()) return 0.0;
         const auto off = std::count_if(kick_body.v.begin(), kick_body.v.end(),
@@ -137,6 +152,11 @@ struct Report {
             lost_stale[i] += o.lost_stale[i];
             lost_missing[i] += o.lost_missing[i];
         }
+        picture_cycles += o.picture_cycles;
+        picture_true += o.picture_true;
+        picture_missing_in_view += o.picture_missing_in_view;
+        picture_missing_out += o.picture_missing_out;
+        picture_ghosts += o.picture_ghosts;
         kicks_kept += o.kicks_kept;
         looked_kept += o.looked_kept;
         looked_lost += o.looked_lost;
@@ -320,6 +340,39 @@ bool settleKick(const WorldModel& wm, const FullStateMessage& truth, const Pendi
     return true;
 }
 
+// The planner's opponents (chain::rootState) against the truth, at a cycle we plan.
+void measurePicture(const WorldModel& wm, const FullStateMessage& truth, const Vector2D& true_ball,
+                    Report& r) {
+    const chain::State s = chain::rootState(wm);
+    const auto near = [](const chain::Player& o, const Vector2D& at) {
+        return o.pos.dist(at) < Report::kMatch + Report::kPictureDrift * o.pos_count;
+    };
+    const auto guessed = [](const chain::Player& o) { return o.unum == 0 && o.goalie; };
+    std::vector<Vector2D> opponents;
+    for (const auto& tp : truth.players) {
+        if (tp.side == wm.self().side) continue;
+        const Vector2D at = wm.toTeamFrame({tp.x, tp.y});
+        opponents.push_back(at);
+        if (at.dist(true_ball) > Report::kPictureRadius) continue;
+        ++r.picture_true;
+        const bool planned = std::any_of(s.theirs.begin(), s.theirs.end(),
+                                         [&](const auto& o) { return !guessed(o) && near(o, at); });
+        if (planned) continue;
+        const double off =
+            std::fabs(AngleDeg::normalize((at - wm.self().pos).th().degree() - wm.self().head()));
+        ++(off < visibleHalfAngle(wm.self().view_width) ? r.picture_missing_in_view
+                                                        : r.picture_missing_out);
+    }
+    for (const chain::Player& o : s.theirs) {
+        if (guessed(o)) continue;
+        if (std::none_of(opponents.begin(), opponents.end(),
+                         [&](const Vector2D& at) { return near(o, at); })) {
+            ++r.picture_ghosts;
+        }
+    }
+    ++r.picture_cycles;
+}
+
 bool analyse(const std::string& path, Report& r, std::string* error) {
     auto events = readOfflineLog(path, error);
     if (!events) return false;
@@ -433,6 +486,7 @@ bool analyse(const std::string& path, Report& r, std::string* error) {
             if (!known) ++(mate ? r.mate_on_ball_missed : r.on_ball_missed)[band];
         }
         measureIntercept(wm, *truth, *me, r.icpt[band]);
+        if (wm.selfKickable()) measurePicture(wm, *truth, true_ball, r);
 
         for (const PlayerObject& p : wm.players()) {
             // The true player nearest to the model's: did we name it right?
@@ -565,6 +619,14 @@ int main(int argc, char** argv) {
         Report::kLookedCycles, total.looked_kept, total.looked_lost, total.blind_kept,
         total.blind_lost);
     std::printf(
+        "\nthe planner's opponents while we have the ball (%ld cycles kickable): true "
+        "ones within %.0f m of the ball %.2f a cycle, missing %.2f (%.2f in the view cone, %.2f "
+        "outside it), ghosts %.2f",
+        total.picture_cycles, Report::kPictureRadius, total.perPicture(total.picture_true),
+        total.perPicture(total.picture_missing_in_view + total.picture_missing_out),
+        total.perPicture(total.picture_missing_in_view),
+        total.perPicture(total.picture_missing_out), total.perPicture(total.picture_ghosts));
+    std::printf(
         "\nintercept table against the truth's (cycles, model minus truth; whose ball at "
         "a lead of %d):\n",
         Report::kLead);
@@ -584,7 +646,8 @@ int main(int argc, char** argv) {
         "ball_pos_mean=%.4f ball_vel_mean=%.4f players_pos_mean=%.4f players_unseen_mean=%.4f "
         "identified=%.3f recovery_mean=%.4f whose_agree_near=%.3f theirs_err_near=%.2f "
         "kicks_kept=%ld kicks_lost=%ld kicks_lost_unseen=%ld kicks_blind_lost=%ld "
-        "kicks_blind_kept=%ld kick_body_mean=%.3f kick_body_off=%.3f cycles=%ld\n",
+        "kicks_blind_kept=%ld kick_body_mean=%.3f kick_body_off=%.3f picture_missing=%.3f "
+        "picture_missing_out=%.3f picture_ghosts=%.3f cycles=%ld\n",
         total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(), total.self_vel.mean(),
         total.ball_pos.mean(), total.ball_vel.mean(), total.players_pos.mean(),
         total.playersUnseen().mean(),
@@ -595,6 +658,8 @@ int main(int argc, char** argv) {
         total.lost_missing[0] + total.lost_missing[1] + total.lost_missing[2] +
             total.lost_stale[0] + total.lost_stale[1] + total.lost_stale[2],
         total.blind_lost, total.blind_kept, total.kick_body.mean(), total.kickBodyOffShare(),
+        total.perPicture(total.picture_missing_in_view + total.picture_missing_out),
+        total.perPicture(total.picture_missing_out), total.perPicture(total.picture_ghosts),
         total.cycles);
     return failures == 0 ? 0 : 1;
 }

@@ -52,6 +52,12 @@ TEST(WorldModelAccuracy, MeetsTheTargetsOnTheRecordings) {
     // carries noise): 11.6% of them before the see after a turn at the ball (ChangeView).
     EXPECT_GT(kv["kick_body_mean"], 0.0) << "no kicks measured";
     EXPECT_LE(kv["kick_body_off"], 0.02);
+    // The opponents within 30 m of the ball that the planner's root state lacks when we have
+    // the ball (1.79 a cycle of 8.1 on these recordings, 1.55 of them out of the view cone),
+    // and the planned ones that are not there (0.12).
+    EXPECT_GT(kv["picture_missing"], 0.0) << "no planning cycles measured";
+    EXPECT_LE(kv["picture_missing"], 2.1);
+    EXPECT_LE(kv["picture_ghosts"], 0.25);
 }
 
 TEST(WorldModelAccuracy, ReplayIsDeterministic) {
