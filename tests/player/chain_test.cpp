@@ -99,9 +99,9 @@ TEST(PassGenerator, APassFasterThanOneKickLeavesACycleLater) {
     EXPECT_LT(nearestSafe(3.0), nearestSafe(1.0));
 }
 
-TEST(Context, AnOpponentNotSeenLatelyIsCreditedOneCycleOfStaleness) {
-    // Seen five cycles ago he is planned against as if a cycle nearer, no more: with three
-    // cycles of credit every plan near a player not seen this cycle looked lost.
+TEST(Context, AnOpponentNotSeenLatelyIsPlannedWhereTheModelHasHim) {
+    // Seen one or five cycles ago he is planned against where the model carried him, as if
+    // just seen (kStaleCredit 0: a cycle of credit cost goals for against helios-base).
     Fixture f;
     State s = f.holding(0.0, 0.0);
     auto reach = [&](int pos_count) {
@@ -111,13 +111,14 @@ TEST(Context, AnOpponentNotSeenLatelyIsCreditedOneCycleOfStaleness) {
     };
     const int fresh = reach(0);
     ASSERT_LT(fresh, 12);  // he does reach the ball's path
-    EXPECT_LT(reach(1), fresh);
-    EXPECT_EQ(reach(5), reach(1));
-    // Three cycles of credit would have him there sooner still.
+    EXPECT_EQ(reach(1), fresh);
+    EXPECT_EQ(reach(5), fresh);
+    // A cycle of credit would have him there sooner.
     const Vector2D dir = (Vector2D(15.0, 0.0) - s.ball).normalized();
     const double len = s.ball.dist({15.0, 0.0});
     const auto path = f.ctx.ballPath(s.ball, dir, len, 1.8, 12);
-    EXPECT_LT(f.ctx.pathReach(s.theirs[0], path, 1000, 0, 3), reach(5));
+    EXPECT_LT(f.ctx.pathReach(s.theirs[0], path, 1000, 0, 1),
+              f.ctx.pathReach(s.theirs[0], path, 1000, 0, 0));
 }
 
 TEST(Context, BeyondOurThirdAPassGivesOpponentsACycleMore) {
@@ -367,8 +368,9 @@ TEST(ShootGenerator, AnEmptyGoalIsAClearChanceAndAGoalieLowersTheShotsHeReaches)
 }
 
 TEST(ShootGenerator, AGoalieSeenAFewCyclesAgoStillLeavesTheCorners) {
-    // He reacts a cycle after the kick, and only a cycle of staleness is credited: from 10 m a
-    // shot into either corner beats a goalie on his line seen three cycles ago.
+    // He reacts a cycle after the kick, and at most kStaleCredit cycles of staleness are
+    // credited: from 10 m a shot into either corner beats a goalie on his line seen three
+    // cycles ago.
     Fixture f;
     State s = f.holding(41.5, 0.0);
     Player keeper = f.opp(1, 51.5, 0.0, true);

@@ -42,8 +42,9 @@ TEST(WorldModelAccuracy, MeetsTheTargetsOnTheRecordings) {
     EXPECT_GT(kv["ball_vel_mean"], 0.0) << "no ball velocity samples";
     EXPECT_LE(kv["ball_vel_mean"], 0.07);
     EXPECT_LE(kv["players_pos_mean"], 0.85);
-    // Players 4-10 cycles after their last sight (2.21 m on these recordings; 1.81 m when an
-    // unseen player keeps a quarter less of his step each cycle, which did not play better).
+    // Players 4-10 cycles after their last sight (2.09 m on these recordings; 1.81 m on the
+    // previous ones, 2.21, when an unseen player kept a quarter less of his step each cycle,
+    // which did not play better).
     EXPECT_GT(kv["players_unseen_mean"], 0.0) << "no unseen players measured";
     EXPECT_LE(kv["players_unseen_mean"], 2.4);
     EXPECT_GE(kv["identified"], 0.9);
@@ -53,8 +54,8 @@ TEST(WorldModelAccuracy, MeetsTheTargetsOnTheRecordings) {
     EXPECT_GT(kv["kick_body_mean"], 0.0) << "no kicks measured";
     EXPECT_LE(kv["kick_body_off"], 0.02);
     // The opponents within 30 m of the ball that the planner's root state lacks when we have
-    // the ball (1.79 a cycle of 8.1 on these recordings, 1.55 of them out of the view cone),
-    // and the planned ones that are not there (0.12).
+    // the ball (1.86 a cycle of 7.7 on these recordings, 1.68 of them out of the view cone),
+    // and the planned ones that are not there (0.15).
     EXPECT_GT(kv["picture_missing"], 0.0) << "no planning cycles measured";
     EXPECT_LE(kv["picture_missing"], 2.1);
     EXPECT_LE(kv["picture_ghosts"], 0.25);

@@ -16,10 +16,11 @@
 namespace ss2d::chain {
 
 // Cycles of staleness credited to an opponent: seen `pos_count` cycles ago, he is planned
-// against as if up to this many cycles nearer. At 3 (for passes, dribbles and the ORE term)
-// every plan near a player not seen this cycle looked lost: against helios-base, 4.2 goals
-// against a game with 1 over 30 games on three seeds, 5.0 with 3 (0 looked worse).
-constexpr int kStaleCredit = 1;
+// against as if up to this many cycles nearer (passes, dribbles, shots and the ORE term). At
+// 3 every plan near a player not seen this cycle looked lost (long ago: 5.0 goals against a
+// game, 4.2 with 1; 0 looked worse then). Now none: against helios-base over 60 games (seeds
+// 41-52) 0.65 goals for and 1.37 against a game with 0, 0.38 and 1.35 with 1 (10 wins to 7).
+constexpr int kStaleCredit = 0;
 
 // A player as the chain-action planner sees him: where he is (or will be) and how fast he can
 // get elsewhere. Everything in our team's frame (we attack +x).
