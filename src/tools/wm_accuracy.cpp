@@ -127,9 +127,11 @@ struct Report {
     // The planner's picture whenever the model has the ball kickable for us (the cycles a
     // plan is made): chain::rootState's opponents against the true opponents within
     // kPictureRadius of the ball. Missing: no planned opponent within kMatch of him, plus
-    // kPictureDrift a cycle since that one was seen; split by whether he is in our view cone
-    // then. Ghost: a planned opponent (but the guessed goalie) with no true one that near.
+    // kPictureDrift a cycle since that one was seen (up to kDriftCycles); split by whether he
+    // is in our view cone then. Ghost: a planned opponent (but the guessed goalie) with no
+    // true one that near.
     static constexpr double kPictureRadius = 30.0, kPictureDrift = 0.5;
+    static constexpr int kDriftCycles = 5;
     long picture_cycles = 0, picture_true = 0, picture_missing_in_view = 0, picture_missing_out = 0,
          picture_ghosts = 0;
     double perPicture(long n) const {
@@ -345,7 +347,8 @@ void measurePicture(const WorldModel& wm, const FullStateMessage& truth, const V
                     Report& r) {
     const chain::State s = chain::rootState(wm);
     const auto near = [](const chain::Player& o, const Vector2D& at) {
-        return o.pos.dist(at) < Report::kMatch + Report::kPictureDrift * o.pos_count;
+        return o.pos.dist(at) <
+               Report::kMatch + Report::kPictureDrift * std::min(o.pos_count, Report::kDriftCycles);
     };
     const auto guessed = [](const chain::Player& o) { return o.unum == 0 && o.goalie; };
     std::vector<Vector2D> opponents;

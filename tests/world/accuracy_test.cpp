@@ -54,11 +54,11 @@ TEST(WorldModelAccuracy, MeetsTheTargetsOnTheRecordings) {
     EXPECT_GT(kv["kick_body_mean"], 0.0) << "no kicks measured";
     EXPECT_LE(kv["kick_body_off"], 0.02);
     // The opponents within 30 m of the ball that the planner's root state lacks when we have
-    // the ball (1.86 a cycle of 7.7 on these recordings, 1.68 of them out of the view cone),
-    // and the planned ones that are not there (0.15).
+    // the ball (1.90 a cycle of 7.7 on these recordings, 1.72 of them out of the view cone),
+    // and the planned ones that are not there (0.19; 0.66 with tracks up to 30 cycles old).
     EXPECT_GT(kv["picture_missing"], 0.0) << "no planning cycles measured";
-    EXPECT_LE(kv["picture_missing"], 2.1);
-    EXPECT_LE(kv["picture_ghosts"], 0.25);
+    EXPECT_LE(kv["picture_missing"], 2.2);
+    EXPECT_LE(kv["picture_ghosts"], 0.3);
 }
 
 TEST(WorldModelAccuracy, ReplayIsDeterministic) {
