@@ -170,6 +170,9 @@ class WorldModel {
     int dirCount(double dir_deg) const { return dir_count_.at(dir_deg); }
     const DirCounts& dirCounts() const { return dir_count_; }
 
+    // Whether `p` is in our view cone now, `margin_deg` inside its edges.
+    bool inViewCone(const Vector2D& p, double margin_deg) const;
+
     bool selfKickable() const;
     bool selfCatchable() const;
     bool selfTackleable() const;
@@ -207,7 +210,6 @@ class WorldModel {
     std::optional<Vector2D> refereeBallSpot() const;
     void stepAheadOfSenseBody();
     const PlayerType& selfType() const;
-    bool inViewCone(const Vector2D& p, double margin_deg) const;
 
     GameState game_;
     SelfObject self_;

@@ -361,10 +361,7 @@ void measurePicture(const WorldModel& wm, const FullStateMessage& truth, const V
         const bool planned = std::any_of(s.theirs.begin(), s.theirs.end(),
                                          [&](const auto& o) { return !guessed(o) && near(o, at); });
         if (planned) continue;
-        const double off =
-            std::fabs(AngleDeg::normalize((at - wm.self().pos).th().degree() - wm.self().head()));
-        ++(off < visibleHalfAngle(wm.self().view_width) ? r.picture_missing_in_view
-                                                        : r.picture_missing_out);
+        ++(wm.inViewCone(at, 0.0) ? r.picture_missing_in_view : r.picture_missing_out);
     }
     for (const chain::Player& o : s.theirs) {
         if (guessed(o)) continue;
