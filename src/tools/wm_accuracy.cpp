@@ -9,7 +9,8 @@
 // first whether the kicker knew that opponent when he kicked.
 //
 // And the planner's picture while we have the ball: the opponents chain::rootState gives it
-// against the true ones near the ball (which it lacks, in view or behind; which are not there).
+// against the true ones near the ball (which it lacks, in view or behind; which are not there),
+// and the first pass it plans from there against the true opponents (would they cut it out?).
 //
 // The last line is a summary of key=value pairs.
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "chain_action/chain_search.h"
 #include "chain_action/state_builder.h"
 #include "geom/angle_deg.h"
 #include "protocol/offline_log.h"
@@ -134,6 +136,13 @@ struct Report {
     static constexpr int kDriftCycles = 5;
     long picture_cycles = 0, picture_true = 0, picture_missing_in_view = 0, picture_missing_out = 0,
          picture_ghosts = 0;
+    // The default search from that picture (no own-third margin, no hold penalty): the plans
+    // that start with a pass, and those a true opponent gets to the ball's way first in (the
+    // same reach model, every true opponent fresh and of the type the planner assumes).
+    long plan_passes = 0, plan_passes_cut = 0;
+    double planCutShare() const {
+        return plan_passes ? double(plan_passes_cut) / double(plan_passes) : 0.0;
+    }
     double perPicture(long n) const {
         return picture_cycles ? double(n) / double(picture_cycles) : 0.0;
     }
@@ -159,6 +168,8 @@ struct Report {
         picture_missing_in_view += o.picture_missing_in_view;
         picture_missing_out += o.picture_missing_out;
         picture_ghosts += o.picture_ghosts;
+        plan_passes += o.plan_passes;
+        plan_passes_cut += o.plan_passes_cut;
         kicks_kept += o.kicks_kept;
         looked_kept += o.looked_kept;
         looked_lost += o.looked_lost;
@@ -371,6 +382,31 @@ void measurePicture(const WorldModel& wm, const FullStateMessage& truth, const V
         }
     }
     ++r.picture_cycles;
+
+    static const chain::ChainSearch search;
+    const chain::Context ctx(wm.game().server_param);
+    const auto plan = search.search(s, ctx);
+    if (plan.path.empty()) return;
+    const chain::Action& first = plan.path.front();
+    if (!chain::sendsBall(first.kind) || first.kind == chain::Kind::Shoot) return;
+    // The planner's own type for an opponent it cannot name: the one it gives the untyped.
+    const PlayerType* assumed = nullptr;
+    for (const chain::Player& o : s.theirs) {
+        if (!o.goalie) assumed = o.type;
+    }
+    if (!assumed) assumed = s.theirs.front().type;  // there is always their goalie
+    chain::State t = s;
+    t.theirs.clear();
+    for (const auto& tp : truth.players) {
+        if (tp.side == wm.self().side) continue;
+        t.theirs.push_back(
+            {tp.unum, wm.toTeamFrame({tp.x, tp.y}), assumed, tp.goalie, 0, std::nullopt, {}});
+    }
+    ++r.plan_passes;
+    if (ctx.opponentReach(t, t.ball, first.target, first.first_speed, first.duration) <
+        first.duration) {
+        ++r.plan_passes_cut;
+    }
 }
 
 bool analyse(const std::string& path, Report& r, std::string* error) {
@@ -621,11 +657,13 @@ int main(int argc, char** argv) {
     std::printf(
         "\nthe planner's opponents while we have the ball (%ld cycles kickable): true "
         "ones within %.0f m of the ball %.2f a cycle, missing %.2f (%.2f in the view cone, %.2f "
-        "outside it), ghosts %.2f",
+        "outside it), ghosts %.2f; its plans that start with a pass %ld, cut out by a true "
+        "opponent %.3f",
         total.picture_cycles, Report::kPictureRadius, total.perPicture(total.picture_true),
         total.perPicture(total.picture_missing_in_view + total.picture_missing_out),
         total.perPicture(total.picture_missing_in_view),
-        total.perPicture(total.picture_missing_out), total.perPicture(total.picture_ghosts));
+        total.perPicture(total.picture_missing_out), total.perPicture(total.picture_ghosts),
+        total.plan_passes, total.planCutShare());
     std::printf(
         "\nintercept table against the truth's (cycles, model minus truth; whose ball at "
         "a lead of %d):\n",
@@ -647,7 +685,7 @@ int main(int argc, char** argv) {
         "identified=%.3f recovery_mean=%.4f whose_agree_near=%.3f theirs_err_near=%.2f "
         "kicks_kept=%ld kicks_lost=%ld kicks_lost_unseen=%ld kicks_blind_lost=%ld "
         "kicks_blind_kept=%ld kick_body_mean=%.3f kick_body_off=%.3f picture_missing=%.3f "
-        "picture_missing_out=%.3f picture_ghosts=%.3f cycles=%ld\n",
+        "picture_missing_out=%.3f picture_ghosts=%.3f plan_passes_cut=%.3f cycles=%ld\n",
         total.self_pos.mean(), total.self_pos.p95(), total.body_dir.mean(), total.self_vel.mean(),
         total.ball_pos.mean(), total.ball_vel.mean(), total.players_pos.mean(),
         total.playersUnseen().mean(),
@@ -660,6 +698,6 @@ int main(int argc, char** argv) {
         total.blind_lost, total.blind_kept, total.kick_body.mean(), total.kickBodyOffShare(),
         total.perPicture(total.picture_missing_in_view + total.picture_missing_out),
         total.perPicture(total.picture_missing_out), total.perPicture(total.picture_ghosts),
-        total.cycles);
+        total.planCutShare(), total.cycles);
     return failures == 0 ? 0 : 1;
 }

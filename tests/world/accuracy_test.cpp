@@ -59,6 +59,11 @@ TEST(WorldModelAccuracy, MeetsTheTargetsOnTheRecordings) {
     EXPECT_GT(kv["picture_missing"], 0.0) << "no planning cycles measured";
     EXPECT_LE(kv["picture_missing"], 2.2);
     EXPECT_LE(kv["picture_ghosts"], 0.3);
+    // Of the plans from that picture that start with a pass, those a true opponent cuts out
+    // (0.270 of 89 on these recordings; 0.239 planning on every track up to 30 cycles old,
+    // 0.865 on the players seen within the last cycle).
+    EXPECT_GT(kv["plan_passes_cut"], 0.0) << "no planned pass measured";
+    EXPECT_LE(kv["plan_passes_cut"], 0.35);
 }
 
 TEST(WorldModelAccuracy, ReplayIsDeterministic) {
