@@ -138,7 +138,8 @@ struct Report {
          picture_ghosts = 0;
     // The default search from that picture (no own-third margin, no hold penalty): the plans
     // that start with a pass, and those a true opponent gets to the ball's way first in (the
-    // same reach model, every true opponent fresh and of the type the planner assumes).
+    // same reach model, its cycle of caution beyond our third included, every true opponent
+    // fresh and of the type the planner assumes).
     long plan_passes = 0, plan_passes_cut = 0;
     double planCutShare() const {
         return plan_passes ? double(plan_passes_cut) / double(plan_passes) : 0.0;
