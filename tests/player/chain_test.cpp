@@ -770,6 +770,43 @@ TEST(RootState, APlayerOfUnknownTeamNearTheBallIsPlannedAgainst) {
     EXPECT_TRUE(s.one_kick);
 }
 
+TEST(RootState, AnOpponentSeenLongAgoIsStillPlannedAgainst) {
+    // Self at the ball, a teammate 10 m on and an opponent beside the way; then 20 cycles
+    // with no sight: the model carries both, the plan keeps the opponent but not the receiver.
+    test::Scene sc;
+    sc.self_pos = {0.0, 0.0};
+    sc.ball = {0.5, 0.0};
+    sc.teammates.push_back({{10.0, 0.0}, {}, 0.0});
+    sc.opponents.push_back({{6.0, 3.0}, {}, 180.0});
+    WorldModel wm = test::makeWorld(sc);
+    auto age = [&](int cycles) {
+        for (int i = 0; i < cycles; ++i) {
+            SenseBodyMessage sb;
+            sb.time = wm.game().time.cycle + 1;
+            sb.stamina = 8000.0;
+            sb.effort = 1.0;
+            wm.game().advanceClock(sb.time);
+            wm.onSenseBody(sb);
+        }
+    };
+    age(20);
+    ASSERT_EQ(wm.opponents().size(), 1u);
+    ASSERT_EQ(wm.opponents()[0]->pos_count, 20);
+    const State s = rootState(wm);
+    EXPECT_EQ(s.ours.size(), 1u) << "a receiver seen 20 cycles ago is no one to pass to";
+    const auto him =
+        std::find_if(s.theirs.begin(), s.theirs.end(), [](const Player& o) { return !o.goalie; });
+    ASSERT_NE(him, s.theirs.end()) << "but the opponent there may still be in the way";
+    EXPECT_NEAR(him->pos.dist({6.0, 3.0}), 0.0, 1e-6);
+    EXPECT_EQ(him->pos_count, 20);
+    // Once the model forgets him, so does the plan.
+    age(11);
+    EXPECT_TRUE(wm.opponents().empty());
+    const State later = rootState(wm);
+    EXPECT_TRUE(std::none_of(later.theirs.begin(), later.theirs.end(),
+                             [](const Player& o) { return !o.goalie; }));
+}
+
 TEST(RootState, AnUnseenGoalieIsPlannedAgainstWhereGoaliesStand) {
     // By their byline, nobody of theirs seen: their goalie is put 6.5 m out on the line from
     // the goal centre to the ball.

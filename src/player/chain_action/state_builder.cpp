@@ -66,8 +66,9 @@ State rootState(const WorldModel& wm, int max_pos_count) {
         if (p->vel_count <= 3) mate.vel = p->vel;
         s.ours.push_back(mate);
     }
+    // Every opponent the model still carries (it forgets them after 30 cycles unseen), not
+    // only the recently seen: one left out was a free way through for every plan.
     for (const PlayerObject* p : wm.opponents()) {
-        if (p->pos_count > max_pos_count) continue;
         s.theirs.push_back(
             {p->unum, p->pos, opponentType(p->type), p->goalie, p->pos_count, std::nullopt, {}});
     }

@@ -19,7 +19,7 @@ bool oneKickPressed(const WorldModel& wm);
 constexpr double kUnknownNearBall = 15.0;
 constexpr int kUnknownMaxCount = 3;
 
-// Their goalie not seen within max_pos_count cycles is planned against where goalies stand: on
+// Their goalie, when the model carries no track of him, is planned against where goalies stand: on
 // the line from their goal centre to the ball, kUnseenGoalieOut metres out (half as far for a
 // ball nearer than twice that). Helios-base's stood 6.3-6.9 m out, within 10 degrees of that
 // line, half the time. Left out, every shot was as good as one at an empty goal: all of ours
@@ -29,9 +29,14 @@ constexpr int kUnknownMaxCount = 3;
 constexpr double kUnseenGoalieOut = 6.5;
 Vector2D unseenGoaliePosition(const Vector2D& ball);
 
-// The planner's root state from the world model: the ball, us as the holder, the teammates and
-// opponents the model has seen recently (their goalie, unseen, where he stands), and the
-// unknown players near the ball as opponents.
+// The planner's root state from the world model: the ball, us as the holder, the teammates
+// seen within max_pos_count cycles (the receivers), every opponent the model still carries
+// where it carries him (their goalie, untracked, where he stands), and the unknown players
+// near the ball as opponents. Opponents seen 11-30 cycles ago count: replanned beside the true
+// opponents, four games against helios-base had 100 of the 393 passes planned short of their
+// third cut out by a true one with only those seen within 10 cycles, 77 of 376 with all;
+// over 60 games (seeds 41-52) 15.3 balls lost a game in our third (16.8), 0.60 goals for and
+// 1.30 against (0.65, 1.37).
 State rootState(const WorldModel& wm, int max_pos_count = 10);
 
 // The same picture with a teammate `holder` on the ball at `ball` (what he may do, for the
