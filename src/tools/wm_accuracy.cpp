@@ -390,12 +390,7 @@ void measurePicture(const WorldModel& wm, const FullStateMessage& truth, const V
     if (plan.path.empty()) return;
     const chain::Action& first = plan.path.front();
     if (!chain::sendsBall(first.kind) || first.kind == chain::Kind::Shoot) return;
-    // The planner's own type for an opponent it cannot name: the one it gives the untyped.
-    const PlayerType* assumed = nullptr;
-    for (const chain::Player& o : s.theirs) {
-        if (!o.goalie) assumed = o.type;
-    }
-    if (!assumed) assumed = s.theirs.front().type;  // there is always their goalie
+    const PlayerType* assumed = chain::unknownOpponentType(wm.game());
     chain::State t = s;
     t.theirs.clear();
     for (const auto& tp : truth.players) {

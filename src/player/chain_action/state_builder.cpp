@@ -25,19 +25,22 @@ Vector2D unseenGoaliePosition(const Vector2D& ball) {
     return goal + to_ball * (std::min(kUnseenGoalieOut, 0.5 * d) / d);
 }
 
+const PlayerType* unknownOpponentType(const GameState& g) {
+    const PlayerType* quick = g.player_types.get(0);
+    for (int id = 0; id < g.player_types.size(); ++id) {
+        const PlayerType* t = g.player_types.get(id);
+        if (t && t->realSpeedMax(g.server_param) > quick->realSpeedMax(g.server_param)) quick = t;
+    }
+    return quick;
+}
+
 State rootState(const WorldModel& wm, int max_pos_count) {
     const GameState& g = wm.game();
     auto typeOf = [&](int id) {
         const PlayerType* t = g.player_types.get(id < 0 ? 0 : id);
         return t ? t : g.player_types.get(0);
     };
-    // The opponents' types are unknown to a player (only the coach can infer them): plan
-    // against the quickest of the session's types, since their coach picks the quick ones.
-    const PlayerType* quick = typeOf(0);
-    for (int id = 0; id < g.player_types.size(); ++id) {
-        const PlayerType* t = g.player_types.get(id);
-        if (t && t->realSpeedMax(g.server_param) > quick->realSpeedMax(g.server_param)) quick = t;
-    }
+    const PlayerType* quick = unknownOpponentType(g);
     auto opponentType = [&](int id) { return id >= 0 ? typeOf(id) : quick; };
     State s;
     s.ball = wm.ball().pos;

@@ -29,6 +29,10 @@ constexpr int kUnknownMaxCount = 3;
 constexpr double kUnseenGoalieOut = 6.5;
 Vector2D unseenGoaliePosition(const Vector2D& ball);
 
+// The type an opponent of unknown type is planned as: the quickest of the session's types
+// (only the coach can infer their types, and their coach picks the quick ones).
+const PlayerType* unknownOpponentType(const GameState& g);
+
 // The planner's root state from the world model: the ball, us as the holder, the teammates
 // seen within max_pos_count cycles (the receivers), every opponent the model still carries
 // where it carries him (their goalie, untracked, where he stands), and the unknown players
