@@ -134,10 +134,17 @@ def touches(game: Game) -> List[Touch]:
     return out
 
 
+class _PlayOrder(list):
+    """Touches already in play order (what _in_play_order() returns): passed on to the next
+    measure, they are not ordered again."""
+
+
 def _in_play_order(touch_list: List[Touch]) -> List[Touch]:
     """Both sides touching in one cycle: the side that had the ball first, then the other
     (the order touches() lists them in says nothing)."""
-    ordered: List[Touch] = []
+    if isinstance(touch_list, _PlayOrder):
+        return touch_list
+    ordered = _PlayOrder()
     for _, group in itertools.groupby(touch_list, key=lambda t: t.cycle):
         holder = ordered[-1].side if ordered else None
         ordered.extend(sorted(group, key=lambda t: t.side != holder))  # stable
@@ -574,7 +581,7 @@ def summary(game: Game, side: str) -> Dict[str, float]:
     (possessions()) and the team's depth (team_depth()), the infringements it was called
     for."""
     other = other_side(side)
-    ts = touches(game)
+    ts = _in_play_order(touches(game))  # once, for every measure below
     sh = shots(game, ts)
     sign = 1.0 if side == "l" else -1.0  # x toward the opponent goal
     play = [f for f in game.frames if f.mode == "play_on"]

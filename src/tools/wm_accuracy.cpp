@@ -144,6 +144,7 @@ struct Report {
     double planCutShare() const {
         return plan_passes ? double(plan_passes_cut) / double(plan_passes) : 0.0;
     }
+    long pictureMissing() const { return picture_missing_in_view + picture_missing_out; }
     double perPicture(long n) const {
         return picture_cycles ? double(n) / double(picture_cycles) : 0.0;
     }
@@ -656,8 +657,7 @@ int main(int argc, char** argv) {
         "outside it), ghosts %.2f; its plans that start with a pass %ld, cut out by a true "
         "opponent %.3f",
         total.picture_cycles, Report::kPictureRadius, total.perPicture(total.picture_true),
-        total.perPicture(total.picture_missing_in_view + total.picture_missing_out),
-        total.perPicture(total.picture_missing_in_view),
+        total.perPicture(total.pictureMissing()), total.perPicture(total.picture_missing_in_view),
         total.perPicture(total.picture_missing_out), total.perPicture(total.picture_ghosts),
         total.plan_passes, total.planCutShare());
     std::printf(
@@ -692,8 +692,7 @@ int main(int argc, char** argv) {
         total.lost_missing[0] + total.lost_missing[1] + total.lost_missing[2] +
             total.lost_stale[0] + total.lost_stale[1] + total.lost_stale[2],
         total.blind_lost, total.blind_kept, total.kick_body.mean(), total.kickBodyOffShare(),
-        total.perPicture(total.picture_missing_in_view + total.picture_missing_out),
-        total.perPicture(total.picture_missing_out), total.perPicture(total.picture_ghosts),
-        total.planCutShare(), total.cycles);
+        total.perPicture(total.pictureMissing()), total.perPicture(total.picture_missing_out),
+        total.perPicture(total.picture_ghosts), total.planCutShare(), total.cycles);
     return failures == 0 ? 0 : 1;
 }
