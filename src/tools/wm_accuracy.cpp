@@ -21,6 +21,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "chain_action/chain_search.h"
@@ -364,11 +365,13 @@ void measurePicture(const WorldModel& wm, const FullStateMessage& truth, const V
                Report::kMatch + Report::kPictureDrift * std::min(o.pos_count, Report::kDriftCycles);
     };
     const auto guessed = [](const chain::Player& o) { return o.unum == 0 && o.goalie; };
-    std::vector<Vector2D> opponents;
+    // The true opponents as the planner would take them: fresh, of the type it assumes.
+    const PlayerType* assumed = chain::unknownOpponentType(wm.game());
+    std::vector<chain::Player> opponents;
     for (const auto& tp : truth.players) {
         if (tp.side == wm.self().side) continue;
         const Vector2D at = wm.toTeamFrame({tp.x, tp.y});
-        opponents.push_back(at);
+        opponents.push_back({tp.unum, at, assumed, tp.goalie, 0, std::nullopt, {}});
         if (at.dist(true_ball) > Report::kPictureRadius) continue;
         ++r.picture_true;
         const bool planned = std::any_of(s.theirs.begin(), s.theirs.end(),
@@ -379,7 +382,7 @@ void measurePicture(const WorldModel& wm, const FullStateMessage& truth, const V
     for (const chain::Player& o : s.theirs) {
         if (guessed(o)) continue;
         if (std::none_of(opponents.begin(), opponents.end(),
-                         [&](const Vector2D& at) { return near(o, at); })) {
+                         [&](const chain::Player& t) { return near(o, t.pos); })) {
             ++r.picture_ghosts;
         }
     }
@@ -391,14 +394,8 @@ void measurePicture(const WorldModel& wm, const FullStateMessage& truth, const V
     if (plan.path.empty()) return;
     const chain::Action& first = plan.path.front();
     if (!chain::sendsBall(first.kind) || first.kind == chain::Kind::Shoot) return;
-    const PlayerType* assumed = chain::unknownOpponentType(wm.game());
     chain::State t = s;
-    t.theirs.clear();
-    for (const auto& tp : truth.players) {
-        if (tp.side == wm.self().side) continue;
-        t.theirs.push_back(
-            {tp.unum, wm.toTeamFrame({tp.x, tp.y}), assumed, tp.goalie, 0, std::nullopt, {}});
-    }
+    t.theirs = std::move(opponents);
     ++r.plan_passes;
     if (ctx.opponentReach(t, t.ball, first.target, first.first_speed, first.duration) <
         first.duration) {
