@@ -456,6 +456,53 @@ def shots_by_angle(shot_list: Sequence[Shot], side: str) -> Dict[str, Tuple[int,
     return out
 
 
+# A shot's path is blocked when a field player of the defending side (not the goalie) stands
+# within PATH_BLOCK_WIDTH of it, between the kick and the goal line, in the cycle of the kick.
+PATH_BLOCK_WIDTH = 2.0
+SHOT_PATHS = ("clear", "blocked")
+
+
+def shot_blockers(game: Game, shot_list: Sequence[Shot]) -> List[int]:
+    """For each shot, how many of the defending side's field players stood within
+    PATH_BLOCK_WIDTH of its path (the kick point to where it crosses the goal line) in the frame
+    before the kick. Against helios-base (40 games) 61 of our 117 shots had one there and 46 of
+    their 92; of those with a clear path theirs went in 33 times of 46, ours 16 of 56: it is not
+    the blocks alone that tell the sides apart."""
+    by_cycle = {f.cycle: f for f in game.frames}
+    out: List[int] = []
+    for s in shot_list:
+        f = by_cycle.get(s.cycle - 1)
+        gx = _goal_x(s.side)
+        length = math.hypot(gx - s.x, s.y_at_line - s.y)
+        if f is None or length < 1e-6:
+            out.append(0)
+            continue
+        ux, uy = (gx - s.x) / length, (s.y_at_line - s.y) / length
+        n = 0
+        for (sd, _), p in f.players.items():
+            if sd == s.side or p.goalie:
+                continue
+            along = (p.x - s.x) * ux + (p.y - s.y) * uy
+            off = abs(-(p.x - s.x) * uy + (p.y - s.y) * ux)
+            n += 0.0 < along < length and off < PATH_BLOCK_WIDTH
+        out.append(n)
+    return out
+
+
+def shots_by_path(shot_list: Sequence[Shot], blockers: Sequence[int],
+                  side: str) -> Dict[str, Tuple[int, int]]:
+    """`side`'s shots and goals from them by SHOT_PATHS; `blockers` is shot_blockers() of the
+    same shots."""
+    out = {name: (0, 0) for name in SHOT_PATHS}
+    for s, n_block in zip(shot_list, blockers):
+        if s.side != side:
+            continue
+        name = SHOT_PATHS[1] if n_block else SHOT_PATHS[0]
+        n, goals = out[name]
+        out[name] = (n + 1, goals + (s.outcome == "goal"))
+    return out
+
+
 # How the shooter came by the ball, for shot_setup(): a first-time shot is taken within
 # FIRST_TIME_CYCLES of his first touch of a teammate's pass; a pass "from the byline" was kicked
 # within BYLINE_DEPTH of the goal line the shooter attacks, more than BYLINE_WIDE off its centre

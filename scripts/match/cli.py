@@ -375,6 +375,8 @@ def cmd_analyze(argv: List[str]) -> int:
                 for who in ("for", "against")}
     by_setup = {who: {name: (0, 0) for name in analysis.SHOT_SETUPS}
                 for who in ("for", "against")}
+    by_path = {who: {name: (0, 0) for name in analysis.SHOT_PATHS}
+               for who in ("for", "against")}
     try:
         logs = analysis.game_logs(a.paths)
         rows = []
@@ -390,10 +392,11 @@ def cmd_analyze(argv: List[str]) -> int:
                 game_touches = analysis.touches(game)
                 game_shots = analysis.shots(game, game_touches)
                 setups = analysis.shot_setups(game_shots, game_touches)
-                for s, setup in zip(game_shots, setups):
+                blockers = analysis.shot_blockers(game, game_shots)
+                for s, setup, n_block in zip(game_shots, setups, blockers):
                     print("  shot %d %s%d from (%.1f, %.1f) %.2f m/cycle, y at the line %.1f, "
-                          "%s: %s" % (s.cycle, s.side, s.unum, s.x, s.y, s.speed, s.y_at_line,
-                                      setup, s.outcome))
+                          "%s, %d on its path: %s" % (s.cycle, s.side, s.unum, s.x, s.y, s.speed,
+                                                       s.y_at_line, setup, n_block, s.outcome))
                 for who, sd in (("for", side), ("against", analysis.other_side(side))):
                     for name, (n, goals) in analysis.shots_by_angle(game_shots, sd).items():
                         n0, g0 = by_angle[who][name]
@@ -402,6 +405,10 @@ def cmd_analyze(argv: List[str]) -> int:
                                                                     sd, setups).items():
                         n0, g0 = by_setup[who][name]
                         by_setup[who][name] = (n0 + n, g0 + goals)
+                    for name, (n, goals) in analysis.shots_by_path(game_shots, blockers,
+                                                                   sd).items():
+                        n0, g0 = by_path[who][name]
+                        by_path[who][name] = (n0 + n, g0 + goals)
             if a.goals:
                 for o in analysis.goal_origins(game, side):
                     how = ("after a restart" if o.how == "restart"
@@ -423,6 +430,12 @@ def cmd_analyze(argv: List[str]) -> int:
             print("shots %s by how the shooter got the ball: " % who + ", ".join(
                 "%s %d (%d goals)" % (name, n, goals)
                 for name, (n, goals) in by_setup[who].items()))
+        # Whether a defender stood on the shot's path (analysis.shot_blockers()).
+        for who in ("for", "against"):
+            print("shots %s by their path at the kick (a defender within %g m: blocked): " %
+                  (who, analysis.PATH_BLOCK_WIDTH) + ", ".join(
+                      "%s %d (%d goals)" % (name, n, goals)
+                      for name, (n, goals) in by_path[who].items()))
     print("mean of %d: " % len(rows) + " ".join(
         "%s=%.3f" % (k, sum(r[k] for r in rows) / len(rows)) for k in ANALYSIS_COLUMNS))
     if a.csv:

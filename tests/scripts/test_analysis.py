@@ -207,6 +207,31 @@ class TouchesAndShots(unittest.TestCase):
         # l9's shot is the first touch of the game; r9's follows l3's kick.
         self.assertEqual(setups, ["own ball", "own ball"])
 
+    def test_a_defender_on_the_shots_path_blocks_it(self):
+        def pl(x, y, goalie=False):
+            return analysis.Player(x, y, 0.0, 0.0, 0.0, 8000.0, 0, 0, 0, goalie)
+        # l9 shoots from (40, 0) at y = 3 on the line. In the frame before the kick r2 stands
+        # 1 m off the path, r3 3 m off it, r4 on its line but behind the shooter, and the goalie
+        # (r1) on it, who does not count.
+        before = analysis.Frame(9, "play_on", (40.0, 0.0, 0.0, 0.0), {
+            ("l", 9): pl(40.0, 0.0), ("r", 1): pl(51.0, 2.7, goalie=True),
+            ("r", 2): pl(46.0, 2.4), ("r", 3): pl(46.0, 4.5), ("r", 4): pl(36.0, -1.0)})
+        game = analysis.Game([before], [(0, "play_on")])
+        blocked = analysis.Shot(10, "l", 9, 40.0, 0.0, 2.7, 3.0, "goal")
+        self.assertEqual(analysis.shot_blockers(game, [blocked]), [1])
+        # Without r2 the path is clear; a shot with no frame before it counts none.
+        del before.players[("r", 2)]
+        missed = analysis.Shot(10, "l", 9, 40.0, 0.0, 2.7, 3.0, "free_kick_r")
+        orphan = analysis.Shot(30, "l", 9, 40.0, 0.0, 2.7, 3.0, "goal")
+        self.assertEqual(analysis.shot_blockers(game, [missed, orphan]), [0, 0])
+        # The right side shoots at x = -52.5: r's shot from (-40, 0) past l9 at (-46, 1).
+        before.players[("l", 9)] = pl(-46.0, 1.0)
+        theirs = analysis.Shot(10, "r", 9, -40.0, 0.0, 2.7, 2.0, "goal")
+        self.assertEqual(analysis.shot_blockers(game, [theirs]), [1])
+        by = analysis.shots_by_path([blocked, missed, theirs], [1, 0, 1], "l")
+        self.assertEqual(by, {"clear": (1, 0), "blocked": (1, 1)})
+        self.assertEqual(analysis.shots_by_path([blocked, theirs], [1, 1], "r")["blocked"], (1, 1))
+
     def test_summary_for_each_side(self):
         with Log(scripted_game()) as g:
             left = analysis.summary(g, "l")
