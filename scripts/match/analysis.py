@@ -445,12 +445,19 @@ def shots_by_angle(shot_list: Sequence[Shot], side: str) -> Dict[str, Tuple[int,
     """`side`'s shots and goals from them by the goal's opening angle (SHOT_ANGLE_NAMES).
     Against helios-base over 50 games 49 of our 123 shots were taken from under 10 degrees (by
     the byline) and 2 went in; 54 of their 129 from 35 or more, and 41 went in."""
-    out = {name: (0, 0) for name in SHOT_ANGLE_NAMES}
-    for s in shot_list:
+    names = [SHOT_ANGLE_NAMES[sum(1 for b in SHOT_ANGLE_BOUNDS
+                                  if goal_angle(s.side, s.x, s.y) >= b)] for s in shot_list]
+    return _shots_and_goals(shot_list, names, side, SHOT_ANGLE_NAMES)
+
+
+def _shots_and_goals(shot_list: Sequence[Shot], names: Sequence[str], side: str,
+                     all_names: Sequence[str]) -> Dict[str, Tuple[int, int]]:
+    """`side`'s shots and goals from them by bucket, `names` giving each shot's (one of
+    `all_names`): what shots_by_angle(), shots_by_path() and shots_by_setup() count."""
+    out = {name: (0, 0) for name in all_names}
+    for s, name in zip(shot_list, names):
         if s.side != side:
             continue
-        a = goal_angle(s.side, s.x, s.y)
-        name = SHOT_ANGLE_NAMES[sum(1 for b in SHOT_ANGLE_BOUNDS if a >= b)]
         n, goals = out[name]
         out[name] = (n + 1, goals + (s.outcome == "goal"))
     return out
@@ -493,14 +500,8 @@ def shots_by_path(shot_list: Sequence[Shot], blockers: Sequence[int],
                   side: str) -> Dict[str, Tuple[int, int]]:
     """`side`'s shots and goals from them by SHOT_PATHS; `blockers` is shot_blockers() of the
     same shots."""
-    out = {name: (0, 0) for name in SHOT_PATHS}
-    for s, n_block in zip(shot_list, blockers):
-        if s.side != side:
-            continue
-        name = SHOT_PATHS[1] if n_block else SHOT_PATHS[0]
-        n, goals = out[name]
-        out[name] = (n + 1, goals + (s.outcome == "goal"))
-    return out
+    names = [SHOT_PATHS[1] if n_block else SHOT_PATHS[0] for n_block in blockers]
+    return _shots_and_goals(shot_list, names, side, SHOT_PATHS)
 
 
 # How the shooter came by the ball, for shot_setup(): a first-time shot is taken within
@@ -554,15 +555,9 @@ def shots_by_setup(shot_list: Sequence[Shot], touch_list: List[Touch], side: str
                    setups: Optional[Sequence[str]] = None) -> Dict[str, Tuple[int, int]]:
     """`side`'s shots and goals from them by shot_setup(); `setups`, when given, is
     shot_setups() of the same shots (a caller that has them saves ordering the touches)."""
-    out = {name: (0, 0) for name in SHOT_SETUPS}
     if setups is None:
         setups = shot_setups(shot_list, touch_list)
-    for s, name in zip(shot_list, setups):
-        if s.side != side:
-            continue
-        n, goals = out[name]
-        out[name] = (n + 1, goals + (s.outcome == "goal"))
-    return out
+    return _shots_and_goals(shot_list, setups, side, SHOT_SETUPS)
 
 
 def _outcome(game: Game, touch_list: List[Touch], i: int, t: Touch) -> str:

@@ -398,17 +398,14 @@ def cmd_analyze(argv: List[str]) -> int:
                           "%s, %d on its path: %s" % (s.cycle, s.side, s.unum, s.x, s.y, s.speed,
                                                        s.y_at_line, setup, n_block, s.outcome))
                 for who, sd in (("for", side), ("against", analysis.other_side(side))):
-                    for name, (n, goals) in analysis.shots_by_angle(game_shots, sd).items():
-                        n0, g0 = by_angle[who][name]
-                        by_angle[who][name] = (n0 + n, g0 + goals)
-                    for name, (n, goals) in analysis.shots_by_setup(game_shots, game_touches,
-                                                                    sd, setups).items():
-                        n0, g0 = by_setup[who][name]
-                        by_setup[who][name] = (n0 + n, g0 + goals)
-                    for name, (n, goals) in analysis.shots_by_path(game_shots, blockers,
-                                                                   sd).items():
-                        n0, g0 = by_path[who][name]
-                        by_path[who][name] = (n0 + n, g0 + goals)
+                    for total, game_counts in (
+                            (by_angle, analysis.shots_by_angle(game_shots, sd)),
+                            (by_setup, analysis.shots_by_setup(game_shots, game_touches, sd,
+                                                               setups)),
+                            (by_path, analysis.shots_by_path(game_shots, blockers, sd))):
+                        for name, (n, goals) in game_counts.items():
+                            n0, g0 = total[who][name]
+                            total[who][name] = (n0 + n, g0 + goals)
             if a.goals:
                 for o in analysis.goal_origins(game, side):
                     how = ("after a restart" if o.how == "restart"
