@@ -479,17 +479,28 @@ def cmd_calibrate(argv: List[str]) -> int:
 
 
 def cmd_plans(argv: List[str]) -> int:
-    """The planner's decisions (players' debug logs) against what the game log shows."""
-    a = _game_and_logs_args("match.sh plans", "action-chain (1 << 20)", argv)
+    """The planner's decisions (players' debug logs) against what the game logs show."""
+    p = argparse.ArgumentParser(prog="match.sh plans")
+    p.add_argument("games", nargs="+", metavar="RCG LOGDIR",
+                   help="pairs of a game log (.rcg[.gz]) and the players' debug logs of that "
+                        "game (TEAM-UNUM.log, written with --debug and the action-chain "
+                        "(1 << 20) level)")
+    p.add_argument("--team", default="ss2d", help="whose logs (default ss2d)")
+    a = p.parse_args(argv)
+    if len(a.games) % 2:
+        _die("plans takes pairs of a game log and its debug-log directory (%d paths given)"
+             % len(a.games))
+    found = []
     try:
-        game = analysis.read_game(a.rcg)
-        side = analysis.side_of_team(game, a.team)
-        found = plans.plans(game, side, plans.team_logs(a.logdir, a.team))
+        for rcg, logdir in zip(a.games[::2], a.games[1::2]):
+            game = analysis.read_game(rcg)
+            side = analysis.side_of_team(game, a.team)
+            found += plans.plans(game, side, plans.team_logs(logdir, a.team))
     except analysis.LogError as e:
         _die(str(e))
     if not found:
         _die("no chain decisions in the logs of %s (the action-chain debug level is needed)"
-             % a.logdir)
+             % " ".join(a.games[1::2]))
     print("\n".join(plans.report(found)))
     return 0
 

@@ -1,10 +1,12 @@
 """What the planner promised against what the game did: each chain-action decision in the
 players' debug logs (`--debug`, the action-chain level) joined with the game log.
 
-`scripts/match.sh plans GAME.rcg LOGDIR [--team NAME]` prints, by the first action's kind,
-how often the holder kicked as planned and who touched the ball next (the planned receiver,
-another teammate, an opponent), and for passes how that depended on the planned cycles and on
-the number of kicks, and how late the receptions came against the plan.
+`scripts/match.sh plans GAME.rcg LOGDIR [GAME.rcg LOGDIR ...] [--team NAME]` prints, by the
+first action's kind, how often the holder kicked as planned and who touched the ball next (the
+planned receiver, another teammate, an opponent), and for passes how that depended on the
+planned cycles and on the number of kicks, and how late the receptions came against the plan;
+then, by kind and by the third the ball was in, how often a goal followed within
+FOLLOW_CYCLES (against us, for us): where a kind of decision costs goals.
 
 A decision is a debug-log line "CYCLE,0 LEVEL M chain KIND to RECEIVER ... [cycles D ...]":
 D is the planned number of cycles from the decision to the receiver's control of the ball
@@ -26,6 +28,10 @@ PASS_KINDS = ("pass", "lead_pass", "through_pass")
 SAME_PASS_CYCLES = 6
 KICK_WINDOW = 4  # the first kick of a decision comes within this many cycles
 HORIZON = 60  # no touch by anyone else within this many cycles: "none"
+# A goal this soon after a decision is counted with it (about the time an attack takes from
+# a ball won in midfield to the shot).
+FOLLOW_CYCLES = 150
+THIRDS = ("own", "mid", "opp")
 
 
 @dataclass
@@ -38,6 +44,8 @@ class Plan:
     kicks: int  # the holder's consecutive kicks that carried it out (0: none)
     outcome: str  # receiver, mate, opp, restart, none, not_kicked
     next_cycle: Optional[int]  # frame of the next touch by someone else
+    third: str = "mid"  # the ball's third at the decision, in `side`'s frame (THIRDS)
+    goal: str = ""  # "against" or "for": the first goal within FOLLOW_CYCLES, if any
 
 
 def read_decisions(path: str) -> List[tuple]:
@@ -68,6 +76,20 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
                           bisect.bisect_right(touch_cycles, until)]
 
     restarts = [c for c, m in game.modes if m != "play_on"]
+    goals = [(c, "for" if m == "goal_" + side else "against")
+             for c, m in game.modes if m in ("goal_l", "goal_r")]
+    goal_cycles = [c for c, _ in goals]
+    sign = 1.0 if side == "l" else -1.0
+
+    def context(cycle, frame):
+        """The ball's third then, and the first goal in the FOLLOW_CYCLES after."""
+        x = sign * frame.ball[0]
+        third = THIRDS[0] if x < -analysis.THIRD_X else THIRDS[1] if x < analysis.THIRD_X \
+            else THIRDS[2]
+        i = bisect.bisect_right(goal_cycles, cycle)
+        goal = goals[i][1] if i < len(goals) and goals[i][0] <= cycle + FOLLOW_CYCLES else ""
+        return third, goal
+
     out: List[Plan] = []
     for unum, path in sorted(logs.items()):
         last_pass = None
@@ -79,10 +101,12 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
                 if last_pass is not None and cycle - last_pass < SAME_PASS_CYCLES:
                     continue
                 last_pass = cycle
+            third, goal = context(cycle, frame)
             mine = [t for t in after(cycle, cycle + KICK_WINDOW)
                     if t.side == side and t.unum == unum]
             if not mine:
-                out.append(Plan(cycle, unum, kind, receiver, planned, 0, "not_kicked", None))
+                out.append(Plan(cycle, unum, kind, receiver, planned, 0, "not_kicked", None,
+                                third, goal))
                 continue
             last = mine[0].cycle
             for t in mine[1:]:
@@ -101,7 +125,8 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
                 outcome, at = "opp", nxt.cycle
             else:
                 outcome, at = ("receiver" if nxt.unum == receiver else "mate"), nxt.cycle
-            out.append(Plan(cycle, unum, kind, receiver, planned, kicks, outcome, at))
+            out.append(Plan(cycle, unum, kind, receiver, planned, kicks, outcome, at, third,
+                            goal))
     return out
 
 
@@ -144,4 +169,14 @@ def report(ps: List[Plan]) -> List[str]:
             lines.append("receptions against the plan (cycles late): median %d, quartiles %d "
                          "and %d, over %d" % (late[len(late) // 2], late[len(late) // 4],
                                               late[3 * len(late) // 4], len(late)))
+    lines.append("by kind and third (the ball's at the decision): lost (next touch theirs), "
+                 "and a goal within %d cycles:" % FOLLOW_CYCLES)
+    cells = collections.defaultdict(list)
+    for p in ps:
+        cells[(THIRDS.index(p.third), p.kind)].append(p)
+    for (t, kind), rows in sorted(cells.items()):
+        n = len(rows)
+        lines.append("  %-4s %-13s n %5d  lost %.2f  goal against %.3f  goal for %.3f" % (
+            THIRDS[t], kind, n, sum(p.outcome == "opp" for p in rows) / n,
+            sum(p.goal == "against" for p in rows) / n, sum(p.goal == "for" for p in rows) / n))
     return lines

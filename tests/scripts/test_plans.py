@@ -1,6 +1,8 @@
 """The planner's decisions joined with the game (scripts/match/plans.py), on a hand-written
 game log and debug logs whose outcomes are known."""
 
+import contextlib
+import io
 import os
 import tempfile
 import unittest
@@ -81,6 +83,46 @@ class PlansTest(unittest.TestCase):
         with Log(frames(kicks)) as g:
             found = plans.plans(g, "l", logs)
         self.assertEqual([(p.kind, p.outcome) for p in found], [("clear", "restart")])
+
+    def test_a_goal_soon_after_a_decision_is_counted_with_it_by_the_balls_third(self):
+        # l7 clears at 1 with the ball in our third (x = -30); r5 takes it at 3 and they score
+        # at 120, within FOLLOW_CYCLES of the clear; l9's pass at 130 (the ball at the centre
+        # spot after the kick-off) has no goal after it. Played from the right, the same
+        # ball is in their third.
+        lines = ["(playmode 1 play_on)"]
+        for c in range(1, 200):
+            if c == 120:
+                lines.append("(playmode 120 goal_r)")
+            if c == 125:
+                lines.append("(playmode 125 play_on)")
+            ball = (-30, 0, 0, 0) if c < 120 else (0, 0, 0, 0)
+            lines.append(show(c, ball, [player("l", 7, -30, 0, kick=1 if c >= 2 else 0),
+                                        player("l", 9, 0, 0, kick=1 if c >= 131 else 0),
+                                        player("r", 5, -28, 0, kick=1 if c >= 3 else 0)]))
+        logs = self.logs({
+            7: ["1,0 1048576 M chain clear to 0 value 0.0 nodes 1 work 1 ms 0.1 cycles 20 "
+                "speed 2.7 margin 0 depth 1"],
+            9: ["130,0 1048576 M chain pass to 7 value 2.0 nodes 9 work 9 ms 0.1 cycles 4 "
+                "speed 2.0 margin 995 depth 1"]})
+        with Log(lines) as g:
+            found = plans.plans(g, "l", logs)
+            mirrored = plans.plans(g, "r", logs)
+        self.assertEqual([(p.kind, p.third, p.outcome, p.goal) for p in found],
+                         [("clear", "own", "opp", "against"), ("pass", "mid", "none", "")])
+        self.assertEqual([(p.third, p.goal) for p in mirrored if p.kind == "clear"],
+                         [("opp", "for")])
+        text = "\n".join(plans.report(found))
+        self.assertIn("own  clear         n     1  lost 1.00  goal against 1.000  goal for 0.000",
+                      text)
+        self.assertIn("mid  pass          n     1  lost 0.00  goal against 0.000", text)
+
+    def test_the_command_wants_pairs_of_game_and_logs(self):
+        from match import cli
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err), self.assertRaises(SystemExit) as e:
+            cli.main(["plans", "a.rcg", "logs", "b.rcg"])
+        self.assertNotEqual(e.exception.code, 0)
+        self.assertIn("pairs of a game log and its debug-log directory", err.getvalue())
 
     def test_no_debug_logs_is_a_clear_error(self):
         with self.assertRaises(LogError):
