@@ -246,6 +246,21 @@ TEST(ChainSearch, AnOpponentWhoCannotReachTheDribblesMakesNoPlanEndInAClear) {
     }
 }
 
+// A clear only from our own third, and only pressed: beyond it a pressed holder holds (or
+// passes, dribbles) instead of kicking the ball long to nobody.
+TEST(ClearGenerator, OnlyPressedAndOnlyInOurOwnThird) {
+    Fixture f;
+    for (double x : {-40.0, -25.0, -10.0, 0.0, 20.0}) {
+        State s = f.holding(x, 5.0);
+        s.theirs.push_back(f.opp(4, x + 2.0, 5.5));
+        const auto pressed = run<ClearGenerator>(s, f.ctx);
+        EXPECT_EQ(pressed.empty(), s.ball.x > -ServerParam::PITCH_HALF_LENGTH / 3.0) << x;
+        for (const auto& c : pressed) EXPECT_EQ(c.action.kind, Kind::Clear);
+        s.theirs[0].pos = {x + 15.0, 5.0};
+        EXPECT_TRUE(run<ClearGenerator>(s, f.ctx).empty()) << "not pressed at " << x;
+    }
+}
+
 TEST(SelfPassGenerator, StraightOnIntoOpenSpaceAndNoOpponentGetsToTheBallFirst) {
     Fixture f;
     State s = f.holding(0.0, 0.0);

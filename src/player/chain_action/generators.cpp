@@ -45,6 +45,8 @@ constexpr double kPassCautionFromX = -17.5;
 // alone.
 constexpr double kRiskyPassFromX = 30.0;
 constexpr std::array<double, 4> kRiskyPassChance = {0.85, 0.7, 0.45, 0.4};
+// A clear is planned only behind this x (the edge of our third).
+constexpr double kClearMaxX = -ServerParam::PITCH_HALF_LENGTH / 3.0;
 constexpr double kShotRange = 30.0;  // metres from the goal centre
 constexpr int kShotReaction = 1;     // cycles before anyone reacts to a shot
 // A shot's chance by the goalie's lead at its path (shotChance()): beyond 1 cycle late he
@@ -584,7 +586,14 @@ void HoldGenerator::generate(const State& s, const Context&, std::vector<Candida
 
 void ClearGenerator::generate(const State& s, const Context& ctx,
                               std::vector<Candidate>& out) const {
-    // Only under pressure: an opponent gets to the ball within two cycles.
+    // Only from our own third, and only under pressure (an opponent gets to the ball within
+    // two cycles). Beyond it the clear (a loose ball 35 m on) outscored a hold whenever no
+    // pass was safe, and against helios-base it lost the ball two times in three: a clear
+    // decided in midfield was followed by a goal against 3.8% of the time, a midfield pass
+    // or dribble 1%. Without those clears (60 games, seeds 41-52) 0.67 goals for and 1.15
+    // against a game, with them 0.60 and 1.30 (within the noise); balls lost 70.5 a game
+    // (74.4), forward passes completed 41.7 (36.5).
+    if (s.ball.x > kClearMaxX) return;
     bool pressed = false;
     for (const Player& o : s.theirs) pressed = pressed || ctx.reachCycles(o, s.ball) <= 2;
     if (!pressed) return;
