@@ -20,6 +20,12 @@ from .logs import LogError, _open_text, find_logs
 PITCH_HALF_LENGTH = 52.5
 GOAL_HALF_WIDTH = 7.01
 THIRD_X = PITCH_HALF_LENGTH / 3.0  # the thirds of the pitch meet at +-THIRD_X
+THIRDS = ("own", "mid", "opp")
+
+
+def third(x: float) -> str:
+    """The third (THIRDS) that `x` lies in, in a side's own frame (its goal at -x)."""
+    return THIRDS[0] if x < -THIRD_X else THIRDS[1] if x < THIRD_X else THIRDS[2]
 
 _SHOW = re.compile(r"^\(show (\d+) ")
 _BALL = re.compile(r"\(\(b\) (\S+) (\S+) (\S+) (\S+)\)")
@@ -219,7 +225,7 @@ def calibration(game: Game, side: str, judgments: Sequence[Tuple[int, int, int]]
         if i == len(order):
             continue
         x = sign * f.ball[0]
-        zone = "own" if x < -THIRD_X else "mid" if x < THIRD_X else "opp"
+        zone = third(x)
         lead = max(-max_lead, min(max_lead, theirs - ours))
         cell = out.setdefault((zone, lead), [0, 0])
         cell[0 if order[i].side == side else 1] += 1

@@ -14,6 +14,7 @@ import re
 from dataclasses import dataclass
 from typing import Dict, List, Tuple
 
+from . import analysis
 from .logs import LogError
 from .plans import team_logs
 
@@ -23,7 +24,6 @@ _ACTION = re.compile(r"^(\d+),\d+ 8 M (\w+)")
 # Action-level lines that only annotate another decision.
 _NOT_DECISIONS = ("unmark",)
 ZONES = ("own", "mid", "att")
-THIRD_X = 52.5 / 3.0
 
 
 @dataclass
@@ -34,7 +34,7 @@ class Decision:
 
 
 def zone(x: float) -> str:
-    return "own" if x < -THIRD_X else "mid" if x < THIRD_X else "att"
+    return "own" if x < -analysis.THIRD_X else "mid" if x < analysis.THIRD_X else "att"
 
 
 def read(path: str) -> Dict[int, Decision]:

@@ -31,7 +31,6 @@ HORIZON = 60  # no touch by anyone else within this many cycles: "none"
 # A goal this soon after a decision is counted with it (about the time an attack takes from
 # a ball won in midfield to the shot).
 FOLLOW_CYCLES = 150
-THIRDS = ("own", "mid", "opp")
 
 
 @dataclass
@@ -44,7 +43,7 @@ class Plan:
     kicks: int  # the holder's consecutive kicks that carried it out (0: none)
     outcome: str  # receiver, mate, opp, restart, none, not_kicked
     next_cycle: Optional[int]  # frame of the next touch by someone else
-    third: str = "mid"  # the ball's third at the decision, in `side`'s frame (THIRDS)
+    third: str = "mid"  # the ball's third at the decision, in `side`'s frame (analysis.THIRDS)
     goal: str = ""  # "against" or "for": the first goal within FOLLOW_CYCLES, if any
 
 
@@ -83,12 +82,9 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
 
     def context(cycle, frame):
         """The ball's third then, and the first goal in the FOLLOW_CYCLES after."""
-        x = sign * frame.ball[0]
-        third = THIRDS[0] if x < -analysis.THIRD_X else THIRDS[1] if x < analysis.THIRD_X \
-            else THIRDS[2]
         i = bisect.bisect_right(goal_cycles, cycle)
         goal = goals[i][1] if i < len(goals) and goals[i][0] <= cycle + FOLLOW_CYCLES else ""
-        return third, goal
+        return analysis.third(sign * frame.ball[0]), goal
 
     out: List[Plan] = []
     for unum, path in sorted(logs.items()):
@@ -173,10 +169,10 @@ def report(ps: List[Plan]) -> List[str]:
                  "and a goal within %d cycles:" % FOLLOW_CYCLES)
     cells = collections.defaultdict(list)
     for p in ps:
-        cells[(THIRDS.index(p.third), p.kind)].append(p)
+        cells[(analysis.THIRDS.index(p.third), p.kind)].append(p)
     for (t, kind), rows in sorted(cells.items()):
         n = len(rows)
         lines.append("  %-4s %-13s n %5d  lost %.2f  goal against %.3f  goal for %.3f" % (
-            THIRDS[t], kind, n, sum(p.outcome == "opp" for p in rows) / n,
+            analysis.THIRDS[t], kind, n, sum(p.outcome == "opp" for p in rows) / n,
             sum(p.goal == "against" for p in rows) / n, sum(p.goal == "for" for p in rows) / n))
     return lines
