@@ -12,22 +12,22 @@ from match.logs import LogError
 from test_analysis import Log, player, show
 
 
-def frames(kicks_at):
-    """Frames 1..24 in play_on but 20; `kicks_at`: (frame, 'l7') -> that player's kick count
-    goes up by one there."""
-    counts = {"l7": 0, "l9": 0, "r5": 0}
+def frames(kicks_at, last=24, modes=None, ball=lambda c: (0, 0, 0, 0), at=None):
+    """Frames 1..last in play_on but where `modes` (cycle -> play mode) says otherwise (by
+    default a free kick at 20); `kicks_at`: (frame, 'l7') -> that player's kick count goes up
+    by one there; `ball`: cycle -> its (x, y, vx, vy); `at`: where l7, l9 and r5 stand."""
+    modes = {20: "free_kick_r", 21: "play_on"} if modes is None else modes
+    at = {"l7": (0, 0), "l9": (10, 0), "r5": (5, 5)} if at is None else at
+    counts = {who: 0 for who in at}
     lines = ["(playmode 1 play_on)"]
-    for c in range(1, 25):
-        if c == 20:
-            lines.append("(playmode 20 free_kick_r)")
-        if c == 21:
-            lines.append("(playmode 21 play_on)")
+    for c in range(1, last + 1):
+        if c in modes:
+            lines.append("(playmode %d %s)" % (c, modes[c]))
         for who in counts:
             if (c, who) in kicks_at:
                 counts[who] += 1
-        lines.append(show(c, (0, 0, 0, 0), [player("l", 7, 0, 0, kick=counts["l7"]),
-                                            player("l", 9, 10, 0, kick=counts["l9"]),
-                                            player("r", 5, 5, 5, kick=counts["r5"])]))
+        lines.append(show(c, ball(c), [player(who[0], int(who[1:]), *at[who], kick=counts[who])
+                                       for who in at]))
     return lines
 
 
@@ -89,16 +89,10 @@ class PlansTest(unittest.TestCase):
         # at 120, within FOLLOW_CYCLES of the clear; l9's pass at 130 (the ball at the centre
         # spot after the kick-off) has no goal after it. Played from the right, the same
         # ball is in their third.
-        lines = ["(playmode 1 play_on)"]
-        for c in range(1, 200):
-            if c == 120:
-                lines.append("(playmode 120 goal_r)")
-            if c == 125:
-                lines.append("(playmode 125 play_on)")
-            ball = (-30, 0, 0, 0) if c < 120 else (0, 0, 0, 0)
-            lines.append(show(c, ball, [player("l", 7, -30, 0, kick=1 if c >= 2 else 0),
-                                        player("l", 9, 0, 0, kick=1 if c >= 131 else 0),
-                                        player("r", 5, -28, 0, kick=1 if c >= 3 else 0)]))
+        lines = frames({(2, "l7"), (3, "r5"), (131, "l9")}, last=199,
+                       modes={120: "goal_r", 125: "play_on"},
+                       ball=lambda c: (-30, 0, 0, 0) if c < 120 else (0, 0, 0, 0),
+                       at={"l7": (-30, 0), "l9": (0, 0), "r5": (-28, 0)})
         logs = self.logs({
             7: ["1,0 1048576 M chain clear to 0 value 0.0 nodes 1 work 1 ms 0.1 cycles 20 "
                 "speed 2.7 margin 0 depth 1"],
