@@ -34,7 +34,8 @@ class Decision:
 
 
 def zone(x: float) -> str:
-    return "own" if x < -analysis.THIRD_X else "mid" if x < analysis.THIRD_X else "att"
+    """analysis.third() of `x`, under this report's names (ZONES)."""
+    return ZONES[analysis.THIRDS.index(analysis.third(x))]
 
 
 def read(path: str) -> Dict[int, Decision]:
