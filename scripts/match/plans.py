@@ -6,11 +6,15 @@ first action's kind, how often the holder kicked as planned and who touched the 
 planned receiver, another teammate, an opponent), and for passes how that depended on the
 planned cycles and on the number of kicks, and how late the receptions came against the plan;
 then, by kind and by the third the ball was in, how often a goal followed within
-FOLLOW_CYCLES (against us, for us): where a kind of decision costs goals.
+FOLLOW_CYCLES (against us, for us): where a kind of decision costs goals; and the shots by the
+margin the planner gave them, against how many went in: what the shot generator's chances
+(shotChance()) are worth.
 
 A decision is a debug-log line "CYCLE,0 LEVEL M chain KIND to RECEIVER ... [cycles D ...]":
 D is the planned number of cycles from the decision to the receiver's control of the ball
-(the frame that shows his first touch is decision + D when all goes to plan).
+(the frame that shows his first touch is decision + D when all goes to plan); its "margin M"
+is the first action's safety margin (for a shot the lesser of the goalie's lead and the field
+players', in cycles).
 """
 
 import bisect
@@ -23,6 +27,7 @@ from . import analysis
 from .logs import LogError
 
 _CHAIN = re.compile(r"^(\d+),\d+ \d+ M chain (\w+) to (\d+)(?:.* cycles (\d+))?")
+_MARGIN = re.compile(r" margin (-?\d+)")
 PASS_KINDS = ("pass", "lead_pass", "through_pass")
 # A pass decided again this soon after the last one by the same player is the same pass.
 SAME_PASS_CYCLES = 6
@@ -31,6 +36,11 @@ HORIZON = 60  # no touch by anyone else within this many cycles: "none"
 # A goal this soon after a decision is counted with it (about the time an attack takes from
 # a ball won in midfield to the shot).
 FOLLOW_CYCLES = 150
+# A shot scored: a goal for us this soon after the decision (a shot from 30 m at 2.5 m/cycle
+# is in the net in 15 cycles).
+SHOT_CYCLES = 20
+# The shot table's margins: at or below the first, at or above the last are pooled.
+SHOT_MARGINS = (-2, -1, 0, 1, 2, 3)
 
 
 @dataclass
@@ -45,18 +55,23 @@ class Plan:
     next_cycle: Optional[int]  # frame of the next touch by someone else
     third: str = "mid"  # the ball's third at the decision, in `side`'s frame (analysis.THIRDS)
     goal: str = ""  # "against" or "for": the first goal within FOLLOW_CYCLES, if any
+    goal_in: Optional[int] = None  # cycles from the decision to that goal
+    margin: Optional[int] = None  # the first action's planned safety margin, when logged
 
 
 def read_decisions(path: str) -> List[tuple]:
-    """(cycle, kind, receiver, planned cycles or None) of every chain line in a debug log."""
+    """(cycle, kind, receiver, planned cycles or None, margin or None) of every chain line in
+    a debug log."""
     out = []
     try:
         with open(path, errors="replace") as f:
             for line in f:
                 m = _CHAIN.match(line)
                 if m:
+                    margin = _MARGIN.search(line)
                     out.append((int(m.group(1)), m.group(2), int(m.group(3)),
-                                int(m.group(4)) if m.group(4) else None))
+                                int(m.group(4)) if m.group(4) else None,
+                                int(margin.group(1)) if margin else None))
     except OSError as e:
         raise LogError("cannot read %s: %s" % (path, e))
     return out
@@ -81,15 +96,17 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
     sign = 1.0 if side == "l" else -1.0
 
     def context(cycle, frame):
-        """The ball's third then, and the first goal in the FOLLOW_CYCLES after."""
+        """The ball's third then, and the first goal in the FOLLOW_CYCLES after (which side's,
+        and how many cycles after)."""
         i = bisect.bisect_right(goal_cycles, cycle)
-        goal = goals[i][1] if i < len(goals) and goals[i][0] <= cycle + FOLLOW_CYCLES else ""
-        return analysis.third(sign * frame.ball[0]), goal
+        if i < len(goals) and goals[i][0] <= cycle + FOLLOW_CYCLES:
+            return analysis.third(sign * frame.ball[0]), goals[i][1], goals[i][0] - cycle
+        return analysis.third(sign * frame.ball[0]), "", None
 
     out: List[Plan] = []
     for unum, path in sorted(logs.items()):
         last_pass = None
-        for cycle, kind, receiver, planned in read_decisions(path):
+        for cycle, kind, receiver, planned, margin in read_decisions(path):
             frame = by_cycle.get(cycle)
             if frame is None or frame.mode != "play_on":
                 continue
@@ -97,12 +114,12 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
                 if last_pass is not None and cycle - last_pass < SAME_PASS_CYCLES:
                     continue
                 last_pass = cycle
-            third, goal = context(cycle, frame)
+            third, goal, goal_in = context(cycle, frame)
             mine = [t for t in after(cycle, cycle + KICK_WINDOW)
                     if t.side == side and t.unum == unum]
             if not mine:
                 out.append(Plan(cycle, unum, kind, receiver, planned, 0, "not_kicked", None,
-                                third, goal))
+                                third, goal, goal_in, margin))
                 continue
             last = mine[0].cycle
             for t in mine[1:]:
@@ -122,7 +139,7 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
             else:
                 outcome, at = ("receiver" if nxt.unum == receiver else "mate"), nxt.cycle
             out.append(Plan(cycle, unum, kind, receiver, planned, kicks, outcome, at, third,
-                            goal))
+                            goal, goal_in, margin))
     return out
 
 
@@ -175,4 +192,17 @@ def report(ps: List[Plan]) -> List[str]:
         lines.append("  %-4s %-13s n %5d  lost %.2f  goal against %.3f  goal for %.3f" % (
             analysis.THIRDS[t], kind, n, sum(p.outcome == "opp" for p in rows) / n,
             sum(p.goal == "against" for p in rows) / n, sum(p.goal == "for" for p in rows) / n))
+    shots = [p for p in ps if p.kind == "shoot" and p.kicks > 0 and p.margin is not None]
+    if shots:
+        lines.append("shots by the planner's margin (cycles; the lesser of the goalie's lead and "
+                     "the field players'), and how many went in within %d cycles:" % SHOT_CYCLES)
+        lo, hi = SHOT_MARGINS[0], SHOT_MARGINS[-1]
+        for m in SHOT_MARGINS:
+            rows = [p for p in shots if min(max(p.margin, lo), hi) == m]
+            if not rows:
+                continue
+            scored = sum(p.goal == "for" and p.goal_in <= SHOT_CYCLES for p in rows)
+            label = "<=%d" % m if m == lo else ">=%d" % m if m == hi else "%d" % m
+            lines.append("  margin %-4s n %4d  scored %4d  (%.2f)" % (label, len(rows), scored,
+                                                                    scored / len(rows)))
     return lines

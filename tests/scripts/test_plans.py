@@ -110,6 +110,30 @@ class PlansTest(unittest.TestCase):
                       text)
         self.assertIn("mid  pass          n     1  lost 0.00  goal against 0.000", text)
 
+    def test_shots_are_tabled_by_the_planned_margin_against_goals_soon_after(self):
+        # l7 shoots at 1 with a margin of 1 and it is in at 12 (within SHOT_CYCLES); l9's shot at
+        # 30 goes in only at 56, too late to count. After that l7 shoots at 60 with 3 and at 70
+        # with -3 (pooled at <= -2) and nothing follows; at 80 he decides a shot (4) but never
+        # kicks it: no shot.
+        kicks = {(2, "l7"), (31, "l9"), (61, "l7"), (71, "l7")}
+        lines = frames(kicks, last=99, modes={12: "goal_l", 13: "play_on", 56: "goal_l",
+                                              57: "play_on"})
+        shot = ("%d,0 1048576 M chain shoot to 0 value 90.0 nodes 9 work 9 ms 0.1 cycles 5 "
+                "speed 3.0 margin %d depth 1")
+        logs = self.logs({7: [shot % (1, 1), shot % (60, 3), shot % (70, -3), shot % (80, 4)],
+                          9: [shot % (30, 2)]})
+        with Log(lines) as g:
+            found = plans.plans(g, "l", logs)
+        self.assertEqual([(p.unum, p.cycle, p.margin, p.goal, p.goal_in) for p in found],
+                         [(7, 1, 1, "for", 11), (7, 60, 3, "", None), (7, 70, -3, "", None),
+                          (7, 80, 4, "", None), (9, 30, 2, "for", 26)])
+        text = "\n".join(plans.report(found))
+        self.assertIn("margin <=-2 n    1  scored    0  (0.00)", text)
+        self.assertIn("margin 1    n    1  scored    1  (1.00)", text)
+        self.assertIn("margin 2    n    1  scored    0  (0.00)", text)
+        self.assertIn("margin >=3  n    1  scored    0  (0.00)", text)
+        self.assertNotIn("margin 0 ", text)
+
     def test_the_command_wants_pairs_of_game_and_logs(self):
         from match import cli
         err = io.StringIO()
