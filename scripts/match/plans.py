@@ -29,7 +29,8 @@ from .logs import LogError
 _CHAIN = re.compile(r"^(\d+),\d+ \d+ M chain (\w+) to (\d+)(?:.* cycles (\d+))?")
 _MARGIN = re.compile(r" margin (-?\d+)")
 PASS_KINDS = ("pass", "lead_pass", "through_pass")
-# A pass decided again this soon after the last one by the same player is the same pass.
+# A pass (or shot) decided again this soon after the last one by the same player is the same
+# pass (shot).
 SAME_PASS_CYCLES = 6
 KICK_WINDOW = 4  # the first kick of a decision comes within this many cycles
 HORIZON = 60  # no touch by anyone else within this many cycles: "none"
@@ -98,22 +99,24 @@ def plans(game: analysis.Game, side: str, logs: Dict[int, str]) -> List[Plan]:
     def context(cycle, frame):
         """The ball's third then, and the first goal in the FOLLOW_CYCLES after (which side's,
         and how many cycles after)."""
+        third = analysis.third(sign * frame.ball[0])
         i = bisect.bisect_right(goal_cycles, cycle)
         if i < len(goals) and goals[i][0] <= cycle + FOLLOW_CYCLES:
-            return analysis.third(sign * frame.ball[0]), goals[i][1], goals[i][0] - cycle
-        return analysis.third(sign * frame.ball[0]), "", None
+            return third, goals[i][1], goals[i][0] - cycle
+        return third, "", None
 
     out: List[Plan] = []
     for unum, path in sorted(logs.items()):
-        last_pass = None
+        last_decided = {}  # "pass" or "shoot": the cycle of the last such decision
         for cycle, kind, receiver, planned, margin in read_decisions(path):
             frame = by_cycle.get(cycle)
             if frame is None or frame.mode != "play_on":
                 continue
-            if kind in PASS_KINDS:
-                if last_pass is not None and cycle - last_pass < SAME_PASS_CYCLES:
+            if kind in PASS_KINDS or kind == "shoot":
+                group = "shoot" if kind == "shoot" else "pass"
+                if group in last_decided and cycle - last_decided[group] < SAME_PASS_CYCLES:
                     continue
-                last_pass = cycle
+                last_decided[group] = cycle
             third, goal, goal_in = context(cycle, frame)
             mine = [t for t in after(cycle, cycle + KICK_WINDOW)
                     if t.side == side and t.unum == unum]

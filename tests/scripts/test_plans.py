@@ -112,15 +112,16 @@ class PlansTest(unittest.TestCase):
 
     def test_shots_are_tabled_by_the_planned_margin_against_goals_soon_after(self):
         # l7 shoots at 1 with a margin of 1 and it is in at 12 (within SHOT_CYCLES); l9's shot at
-        # 30 goes in only at 56, too late to count. After that l7 shoots at 60 with 3 and at 70
-        # with -3 (pooled at <= -2) and nothing follows; at 80 he decides a shot (4) but never
-        # kicks it: no shot.
+        # 30 goes in only at 56, too late to count. After that l7 shoots at 60 with 3 (decided
+        # again at 62 with 0: the same shot) and at 70 with -3 (pooled at <= -2), and nothing
+        # follows; at 80 he decides a shot (4) but never kicks it: no shot.
         kicks = {(2, "l7"), (31, "l9"), (61, "l7"), (71, "l7")}
         lines = frames(kicks, last=99, modes={12: "goal_l", 13: "play_on", 56: "goal_l",
                                               57: "play_on"})
         shot = ("%d,0 1048576 M chain shoot to 0 value 90.0 nodes 9 work 9 ms 0.1 cycles 5 "
                 "speed 3.0 margin %d depth 1")
-        logs = self.logs({7: [shot % (1, 1), shot % (60, 3), shot % (70, -3), shot % (80, 4)],
+        logs = self.logs({7: [shot % (1, 1), shot % (60, 3), shot % (62, 0), shot % (70, -3),
+                              shot % (80, 4)],
                           9: [shot % (30, 2)]})
         with Log(lines) as g:
             found = plans.plans(g, "l", logs)
